@@ -1,0 +1,208 @@
+/**
+ * @class   vtkDualVisibilityHistogramFilter
+ * @brief   CPU reference for dual-modal visibility histograms (no OpenGL)
+ *
+ * Casts one ray per pixel of a camera's image through one or two volumes (port 0: the first
+ * volume, e.g. CT; port 1, optional: the second, e.g. PET) and composites them front to
+ * back, at each sample first volume 0, then volume 1 (DESIGN.md section 1):
+ *
+ *     visibility = a * (1 - A),  A <- A + (1 - A) * a,  VH_m[bin(s_m)] += visibility
+ *
+ * with a from the volume's scalar opacity function after VTK's opacity correction for the
+ * step length. The volumes may sit on different grids (origin, spacing, direction): each is
+ * sampled with trilinear interpolation in world coordinates where it exists.
+ *
+ * Region of interest: clip planes (kept side: where the plane normal points) remove what they
+ * cut from drawing and counting; the ROI cuboid (axis-aligned bounds in a box frame, placed by
+ * a box-to-world matrix) restricts counting only.
+ *
+ * Output port 0: a vtkTable with the histogram contract (see dualvisHistogramTable.h: "bin",
+ * "<N> value", "<N> visibility", "<N> visibility fraction"), field data "TotalAlpha" (sum of
+ * the final alpha over all pixels) and "<N> total visibility". Output port 1: the composited
+ * image, vtkImageData of the image size with a 4-component float array "RGBA"
+ * (premultiplied colour and alpha; no shading).
+ *
+ * Sums are kept in fixed point (dualvis::FixedPointBits), so results are bit-identical
+ * whatever the number of threads. Rays run on vtkSMPTools; where VTK's backend is Sequential
+ * (Debian's default) this filter uses the STDThread backend for its own loop.
+ *
+ * Not supported: gradient opacity (warned about and ignored), shading (affects colour only,
+ * so the histograms are unaffected), multi-component scalars (an error).
+ *
+ * @sa vtkPETCTPhantomSource
+ */
+#ifndef vtkDualVisibilityHistogramFilter_h
+#define vtkDualVisibilityHistogramFilter_h
+
+#include "DualVisibilityFiltersModule.h"
+#include "vtkAlgorithm.h"
+
+#include <string>
+
+class vtkCamera;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkPlaneCollection;
+class vtkTable;
+class vtkVolumeProperty;
+
+class DUALVISIBILITYFILTERS_EXPORT vtkDualVisibilityHistogramFilter : public vtkAlgorithm
+{
+public:
+  static vtkDualVisibilityHistogramFilter* New();
+  vtkTypeMacro(vtkDualVisibilityHistogramFilter, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Number of volumes the filter composites together.
+  static constexpr int MaximumNumberOfVolumes = 2;
+
+  ///@{
+  /**
+   * Connections: port 0 the first volume (required), port 1 the second (optional).
+   */
+  void SetFirstVolumeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetSecondVolumeConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+  void SetFirstVolumeData(vtkDataObject* data) { this->SetInputDataObject(0, data); }
+  void SetSecondVolumeData(vtkDataObject* data) { this->SetInputDataObject(1, data); }
+  ///@}
+
+  ///@{
+  /**
+   * The view: a camera and an image size in pixels (default 256 x 256). The camera is
+   * required; its clipping range limits the rays as the GPU's depth range does.
+   */
+  virtual void SetCamera(vtkCamera*);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Transfer functions and scalar opacity unit distance of volume @a index (0 or 1).
+   * Required for every connected volume.
+   */
+  void SetVolumeProperty(int index, vtkVolumeProperty* property);
+  vtkVolumeProperty* GetVolumeProperty(int index);
+  ///@}
+
+  ///@{
+  /**
+   * Distance between samples along a ray, in world units. Default 1.0.
+   */
+  vtkSetMacro(SampleDistance, double);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Stop a ray once its alpha exceeds 1 - 1/255, as VTK's GPU ray caster does. Default on;
+   * turn it off to hold the conservation invariant exactly.
+   */
+  vtkSetMacro(EarlyRayTermination, bool);
+  vtkGetMacro(EarlyRayTermination, bool);
+  vtkBooleanMacro(EarlyRayTermination, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Number of bins of both histograms. Default 256.
+   */
+  vtkSetMacro(NumberOfBins, int);
+  vtkGetMacro(NumberOfBins, int);
+  ///@}
+
+  ///@{
+  /**
+   * Histogram range of volume @a index in data units. By default (automatic range) the
+   * input's finite scalar range. Setting a range turns the automatic range off for that
+   * volume; samples outside it count in the first or last bin.
+   */
+  void SetHistogramRange(int index, double low, double high);
+  void GetHistogramRange(int index, double range[2]);
+  void SetAutomaticHistogramRange(int index, bool automatic);
+  bool GetAutomaticHistogramRange(int index);
+  ///@}
+
+  ///@{
+  /**
+   * Name of volume @a index in the table's columns. Defaults "CT" and "PET".
+   */
+  void SetModalityName(int index, const char* name);
+  const char* GetModalityName(int index);
+  ///@}
+
+  ///@{
+  /**
+   * The ROI cuboid: restricts counting only (everything is still drawn and occludes).
+   * Off by default. Bounds (xmin, xmax, ymin, ymax, zmin, zmax) are in the box frame; the
+   * box-to-world matrix places the box (identity if none). Bounds with min > max are an
+   * empty box: it counts nothing.
+   */
+  vtkSetMacro(ROIEnabled, bool);
+  vtkGetMacro(ROIEnabled, bool);
+  vtkBooleanMacro(ROIEnabled, bool);
+  vtkSetVector6Macro(ROIBounds, double);
+  vtkGetVector6Macro(ROIBounds, double);
+  virtual void SetROIMatrix(vtkMatrix4x4*);
+  vtkGetObjectMacro(ROIMatrix, vtkMatrix4x4);
+  ///@}
+
+  ///@{
+  /**
+   * Clip planes: what lies on the side opposite to a plane's normal is neither drawn nor
+   * counted. None by default.
+   */
+  virtual void SetClippingPlanes(vtkPlaneCollection*);
+  vtkGetObjectMacro(ClippingPlanes, vtkPlaneCollection);
+  ///@}
+
+  ///@{
+  /**
+   * Results of the last update.
+   */
+  vtkTable* GetHistogramTable();
+  vtkImageData* GetImage();
+  /// Sum of the final alpha over all pixels.
+  double GetTotalAlpha() { return this->TotalAlpha; }
+  /// Sum of volume @a index's histogram.
+  double GetTotalVisibility(int index);
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+  int ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkDualVisibilityHistogramFilter();
+  ~vtkDualVisibilityHistogramFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
+  vtkCamera* Camera = nullptr;
+  int ImageSize[2] = { 256, 256 };
+  vtkVolumeProperty* VolumeProperties[MaximumNumberOfVolumes] = { nullptr, nullptr };
+  double SampleDistance = 1.0;
+  bool EarlyRayTermination = true;
+  int NumberOfBins = 256;
+  double HistogramRanges[MaximumNumberOfVolumes][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
+  bool AutomaticHistogramRanges[MaximumNumberOfVolumes] = { true, true };
+  std::string ModalityNames[MaximumNumberOfVolumes] = { "CT", "PET" };
+  bool ROIEnabled = false;
+  double ROIBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+  vtkMatrix4x4* ROIMatrix = nullptr;
+  vtkPlaneCollection* ClippingPlanes = nullptr;
+  double TotalAlpha = 0.0;
+  double TotalVisibility[MaximumNumberOfVolumes] = { 0.0, 0.0 };
+
+private:
+  vtkDualVisibilityHistogramFilter(const vtkDualVisibilityHistogramFilter&) = delete;
+  void operator=(const vtkDualVisibilityHistogramFilter&) = delete;
+};
+
+#endif

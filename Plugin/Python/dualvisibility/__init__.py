@@ -1,0 +1,20 @@
+"""DualVisibility: dual-modal visibility histograms for PET-CT volume rendering.
+
+The VTK classes (wrapped C++) are importable from here:
+
+    from dualvisibility import vtkPETCTPhantomSource, vtkDualVisibilityHistogramFilter
+"""
+
+# VTK's own modules must be loaded before ours (ParaView's VTK in pvpython).
+from vtkmodules import vtkCommonCore as _vtkCommonCore  # noqa: F401
+
+from .DualVisibilityFilters import *  # noqa: F401,F403
+
+HISTOGRAM_COLUMNS = ("value", "visibility", "visibility fraction")
+
+
+def column_name(modality, quantity):
+    """Column of the histogram table, e.g. column_name("PET", "visibility fraction")."""
+    if quantity not in HISTOGRAM_COLUMNS:
+        raise ValueError("quantity must be one of %s" % (HISTOGRAM_COLUMNS,))
+    return "%s %s" % (modality, quantity)

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The real data lives outside the project (../shared/data from the source tree); tests that
+# need it skip, saying so, where it is absent.
+get_filename_component(DUALVISIBILITY_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(DUALVISIBILITY_DATA_DIR "${DUALVISIBILITY_DATA_DIR}" CACHE PATH "Real PET-CT test data")
+
+add_library(DualVisibilityTestHelpers STATIC
+  Cxx/dualvisTestScenes.cxx)
+target_include_directories(DualVisibilityTestHelpers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_link_libraries(DualVisibilityTestHelpers PUBLIC
+  DualVisibility::Filters VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  GTest::gtest)
+target_compile_options(DualVisibilityTestHelpers PRIVATE ${DUALVISIBILITY_WARNINGS})
+
+add_executable(DualVisibilityFiltersTests
+  Cxx/TestVisibilityMath.cxx
+  Cxx/TestPETCTPhantomSource.cxx
+  Cxx/TestDualVisibilityHistogramFilter.cxx)
+target_link_libraries(DualVisibilityFiltersTests PRIVATE
+  DualVisibilityTestHelpers DualVisibility::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
+  VTK::RenderingCore GTest::gtest_main)
+target_compile_options(DualVisibilityFiltersTests PRIVATE ${DUALVISIBILITY_WARNINGS})
+gtest_discover_tests(DualVisibilityFiltersTests
+  DISCOVERY_MODE PRE_TEST
+  TEST_PREFIX "Filters.")
+
+# pvpython: the wrapped classes import and the plugin loads.
+find_program(PVPYTHON_EXECUTABLE pvpython)
+if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_PLUGIN)
+  set(pv_env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
+    "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>")
+  foreach (script IN ITEMS test_python_import test_plugin_load)
+    add_test(NAME "pvpython.${script}"
+      COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")
+    set_tests_properties("pvpython.${script}" PROPERTIES ENVIRONMENT "${pv_env}")
+  endforeach ()
+endif ()
+
+add_subdirectory(Benchmarks)
