@@ -33,7 +33,7 @@ find_package(ParaView REQUIRED COMPONENTS RemotingViews)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  IOCore IOImage ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType
+  IOCore IOImage ImagingCore ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType
   InteractionStyle TestingRendering WrappingPythonCore)
 
 option(DUALVISIBILITY_WRAP_PYTHON "Wrap the VTK modules for Python (pvpython)" ON)
@@ -42,10 +42,12 @@ option(DUALVISIBILITY_BUILD_PLUGIN "Build the ParaView plugin" ON)
 # Warnings for our own code only (VTK's headers are system headers).
 set(DUALVISIBILITY_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
-# --- VTK modules: Filters (CPU reference, phantom, preprocessing) --------------------------
+# --- VTK modules: Filters (CPU reference, phantom, preprocessing), Rendering (GPU mapper) ---
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
   REQUEST_MODULES   DualVisibility::Filters
+                    DualVisibility::Rendering
   PROVIDES_MODULES  dualvisibility_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

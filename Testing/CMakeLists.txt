@@ -42,3 +42,21 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
 endif ()
 
 add_subdirectory(Benchmarks)
+
+# GPU tests: real OpenGL under Xvfb (ctest is run inside xvfb-run).
+add_executable(DualVisibilityRenderingTests
+  Cxx/dualvisGPUScene.cxx
+  Cxx/TestDualVisibilityVolumeMapper.cxx)
+target_link_libraries(DualVisibilityRenderingTests PRIVATE
+  DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
+  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 GTest::gtest_main)
+target_compile_options(DualVisibilityRenderingTests PRIVATE ${DUALVISIBILITY_WARNINGS})
+target_compile_definitions(DualVisibilityRenderingTests PRIVATE
+  "DUALVISIBILITY_BASELINE_DIR=\"${PROJECT_SOURCE_DIR}/Rendering/Testing/Data/Baseline\""
+  "DUALVISIBILITY_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
+vtk_module_autoinit(TARGETS DualVisibilityRenderingTests MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+gtest_discover_tests(DualVisibilityRenderingTests
+  DISCOVERY_MODE PRE_TEST
+  TEST_PREFIX "Rendering.")

@@ -9,6 +9,7 @@ The VTK classes (wrapped C++) are importable from here:
 from vtkmodules import vtkCommonCore as _vtkCommonCore  # noqa: F401
 
 from .DualVisibilityFilters import *  # noqa: F401,F403
+from .DualVisibilityRendering import *  # noqa: F401,F403
 
 HISTOGRAM_COLUMNS = ("value", "visibility", "visibility fraction")
 

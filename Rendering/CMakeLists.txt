@@ -1,0 +1,25 @@
+set(classes
+  vtkDualVisibilityVolumeMapper)
+
+# GLSL lives in .glsl files, turned into C strings at build time.
+set(shaders
+  glsl/vtkDualVisibilityDeclarations.glsl
+  glsl/vtkDualVisibilityRayInit.glsl
+  glsl/vtkDualVisibilityAccumulate.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS shaders)
+  vtk_encode_string(
+    INPUT         "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(DualVisibility::Rendering
+  CLASSES         ${classes}
+  SOURCES         ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})
+vtk_module_compile_options(DualVisibility::Rendering
+  PRIVATE ${DUALVISIBILITY_WARNINGS})
