@@ -3,13 +3,15 @@ set(classes
   vtkPETCTPhantomSource)
 
 set(sources
-  dualvisHistogramTable.cxx)
+  dualvisHistogramTable.cxx
+  dualvisTransferFunctionPresets.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
 set(nowrap_headers
   Core/dualvis/VisibilityMath.h
   dualvisHistogramTable.h
-  dualvisParallel.h)
+  dualvisParallel.h
+  dualvisTransferFunctionPresets.h)
 
 vtk_module_add_module(DualVisibility::Filters
   CLASSES         ${classes}

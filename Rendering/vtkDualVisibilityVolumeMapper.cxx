@@ -414,6 +414,7 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       vtkMatrix4x4::Invert(this->ROIMatrix, worldToBox);
     }
+    worldToBox->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
     uniforms->SetUniformMatrix("dvWorldToBox", worldToBox);
     if (!reason.empty())
     {

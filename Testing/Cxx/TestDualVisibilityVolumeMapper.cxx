@@ -2,6 +2,7 @@
 // real OpenGL (Mesa llvmpipe under Xvfb here).
 #include "dualvisGPUScene.h"
 #include "dualvisTestScenes.h"
+#include "dualvisTransferFunctionPresets.h"
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
@@ -11,15 +12,27 @@
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkTable.h>
 #include <vtkVolumeProperty.h>
 
+#include <vtkCallbackCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkMultiVolume.h>
+#include <vtkPlaneCollection.h>
+#include <vtkTransform.h>
+#include <vtkVolume.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <string>
+#include <vector>
 
 using namespace dualvis::test;
 
@@ -85,4 +98,420 @@ TEST(VolumeMapper, PhantomMatchesTheCPUReference)
   FrontView(scene.Camera);
   scene.Render();
   ExpectMatchesReference(scene, "front");
+}
+
+TEST(VolumeMapper, PhantomFromSeveralCamerasWithROIAndClipPlanes)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
+  FrontView(scene.Camera);
+  const char* views[] = { "front", "side", "oblique", "back" };
+  for (int v = 0; v < 4; ++v)
+  {
+    if (v == 1)
+    {
+      scene.Camera->Azimuth(90);
+    }
+    else if (v == 2)
+    {
+      scene.Camera->Azimuth(-60);
+      scene.Camera->Elevation(25);
+      scene.Camera->OrthogonalizeViewUp();
+    }
+    else if (v == 3)
+    {
+      FrontView(scene.Camera);
+      scene.Camera->Azimuth(180);
+    }
+    scene.Render();
+    ExpectMatchesReference(scene, views[v]);
+  }
+
+  // ROI cuboid around the thigh sarcoma, then rotated and placed by a matrix.
+  FrontView(scene.Camera);
+  scene.Camera->Azimuth(20);
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIBounds(-150, -50, -80, 30, 100, 220);
+  scene.Render();
+  ExpectMatchesReference(scene, "ROI cuboid");
+  vtkNew<vtkTransform> boxToWorld;
+  boxToWorld->Translate(0, 0, 600);
+  boxToWorld->RotateZ(30);
+  boxToWorld->Scale(200, 150, 250);
+  scene.Mapper->SetROIBounds(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5);
+  scene.Mapper->SetROIMatrix(boxToWorld->GetMatrix());
+  scene.Render();
+  ExpectMatchesReference(scene, "rotated ROI cuboid");
+  scene.Mapper->ROIEnabledOff();
+
+  // Two clip planes: the front half of the body and the head are cut away.
+  vtkNew<vtkPlane> coronal, axial;
+  coronal->SetOrigin(0, 0, 0);
+  coronal->SetNormal(0, 1, 0); // keeps y >= 0 (posterior half)
+  axial->SetOrigin(0, 0, 700);
+  axial->SetNormal(0, 0, -1); // keeps z <= 700
+  scene.Mapper->AddClippingPlane(coronal);
+  scene.Mapper->AddClippingPlane(axial);
+  scene.Render();
+  ExpectMatchesReference(scene, "two clip planes");
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIMatrix(nullptr);
+  scene.Mapper->SetROIBounds(-200, 200, -50, 100, 300, 500);
+  scene.Render();
+  ExpectMatchesReference(scene, "clip planes and ROI cuboid");
+}
+
+TEST(VolumeMapper, ConservationAgainstTheRenderedAlpha)
+{
+  // Sum of both histograms = sum of the final alpha of the rendered image (read back from the
+  // window). Early termination is in both, so it cancels; 8-bit alpha limits the agreement.
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
+  FrontView(scene.Camera);
+  for (double azimuth : { 0.0, 45.0, 90.0 })
+  {
+    scene.Camera->Azimuth(azimuth);
+    scene.Render();
+    ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << scene.Mapper->GetInvalidReason();
+    const double histograms =
+      scene.Mapper->GetTotalVisibility(0) + scene.Mapper->GetTotalVisibility(1);
+    const double alpha = scene.WindowAlphaSum();
+    std::cout << "azimuth " << azimuth << ": histograms " << histograms << ", window alpha "
+              << alpha << "\n";
+    ASSERT_GT(alpha, 0.1 * 128 * 128);
+    EXPECT_NEAR(histograms, alpha, 0.005 * alpha);
+  }
+}
+
+TEST(VolumeMapper, MultisamplingDoesNotDoubleCount)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
+  scene.Window->SetMultiSamples(8);
+  FrontView(scene.Camera);
+  scene.Render();
+  ExpectMatchesReference(scene, "8x multisampling");
+}
+
+TEST(VolumeMapper, MovingTheCuboidChangesHistogramsNotTheImage)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
+  FrontView(scene.Camera);
+  scene.Render();
+  vtkNew<vtkFloatArray> before;
+  scene.Window->GetRGBAPixelData(0, 0, 95, 95, 1, before);
+
+  scene.Mapper->ROIEnabledOn();
+  double previousPET = -1.0;
+  for (double z : { 150.0, 350.0, 550.0 }) // thigh, bladder, heart
+  {
+    scene.Mapper->SetROIBounds(-160, 160, -130, 130, z - 80, z + 80);
+    scene.Render();
+    vtkNew<vtkFloatArray> after;
+    scene.Window->GetRGBAPixelData(0, 0, 95, 95, 1, after);
+    for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
+    {
+      ASSERT_EQ(before->GetValue(i), after->GetValue(i)) << "pixel value " << i << " at z " << z;
+    }
+    ExpectMatchesReference(scene, ("ROI at z " + std::to_string(z)).c_str());
+    EXPECT_NE(scene.Mapper->GetTotalVisibility(1), previousPET);
+    previousPET = scene.Mapper->GetTotalVisibility(1);
+  }
+  // Resizing it to hold everything gives the same histograms as no cuboid.
+  scene.Mapper->SetROIBounds(-1000, 1000, -1000, 1000, -1000, 2000);
+  scene.Render();
+  const double all0 = scene.Mapper->GetTotalVisibility(0),
+               all1 = scene.Mapper->GetTotalVisibility(1);
+  scene.Mapper->ROIEnabledOff();
+  scene.Render();
+  EXPECT_EQ(all0, scene.Mapper->GetTotalVisibility(0));
+  EXPECT_EQ(all1, scene.Mapper->GetTotalVisibility(1));
+  // An empty cuboid counts nothing.
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIBounds(10, -10, 0, 1, 0, 1);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetTotalVisibility(0), 0.0);
+  EXPECT_EQ(scene.Mapper->GetTotalVisibility(1), 0.0);
+}
+
+TEST(VolumeMapper, DeterministicTables)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
+  FrontView(scene.Camera);
+  scene.Camera->Azimuth(30);
+  scene.Render();
+  vtkNew<vtkTable> first;
+  first->DeepCopy(scene.Mapper->GetHistogramTable());
+  for (int run = 0; run < 3; ++run)
+  {
+    scene.Render();
+    vtkTable* again = scene.Mapper->GetHistogramTable();
+    ASSERT_EQ(first->GetNumberOfColumns(), again->GetNumberOfColumns());
+    for (vtkIdType c = 0; c < first->GetNumberOfColumns(); ++c)
+    {
+      auto* a = vtkDataArray::SafeDownCast(first->GetColumn(c));
+      auto* b = vtkDataArray::SafeDownCast(again->GetColumn(c));
+      for (vtkIdType r = 0; r < first->GetNumberOfRows(); ++r)
+      {
+        ASSERT_EQ(a->GetComponent(r, 0), b->GetComponent(r, 0)) << a->GetName() << " " << r;
+      }
+    }
+  }
+}
+
+TEST(VolumeMapper, TwoSphereOcclusionOnTheGPU)
+{
+  // The paper's Fig. 2: volume 0 a ball at x = -25, volume 1 a ball at x = +25 (same
+  // intensities). Seen from +x, volume 1 is in front.
+  const int dims[3] = { 61, 31, 31 };
+  const double spacing[3] = { 2, 2, 2 }, origin[3] = { -60, -30, -30 };
+  const double left[3] = { -25, 0, 0 }, right[3] = { 25, 0, 0 };
+  auto back = MakeBallVolume(dims, spacing, origin, left, 18, 100, 0);
+  auto front = MakeBallVolume(dims, spacing, origin, right, 18, 100, 0);
+  auto backProperty = MakeRampProperty(0, 100, 0.1);
+  auto frontProperty = MakeRampProperty(0, 100, 0.1);
+  GPUScene scene(back, front, backProperty, frontProperty, 64, 64, 1.0);
+  scene.Mapper->SetNumberOfBins(32);
+  auto view = [&](int side)
+  {
+    scene.Camera->SetFocalPoint(0, 0, 0);
+    scene.Camera->SetPosition(side * 200.0, 0, 0);
+    scene.Camera->SetViewUp(0, 0, 1);
+    scene.Camera->ParallelProjectionOn();
+    scene.Camera->SetParallelScale(25);
+    scene.Camera->SetClippingRange(100, 300);
+  };
+  auto setOpacity = [](vtkVolumeProperty* p, double opacity)
+  {
+    p->GetScalarOpacity()->RemoveAllPoints();
+    p->GetScalarOpacity()->AddPoint(0, 0.0);
+    p->GetScalarOpacity()->AddPoint(100, opacity);
+  };
+
+  view(+1);
+  setOpacity(backProperty, 0.0);
+  scene.Render();
+  EXPECT_EQ(scene.Mapper->GetTotalVisibility(0), 0.0) << "a transparent back sphere";
+  EXPECT_GT(scene.Mapper->GetTotalVisibility(1), 10.0);
+
+  setOpacity(backProperty, 0.1);
+  double previous = 1e300;
+  for (double opacity : { 0.0, 0.01, 0.03, 0.1, 0.3, 0.9 })
+  {
+    setOpacity(frontProperty, opacity);
+    scene.Render();
+    EXPECT_LT(scene.Mapper->GetTotalVisibility(0), previous) << "front opacity " << opacity;
+    previous = scene.Mapper->GetTotalVisibility(0);
+    ExpectMatchesReference(scene, ("front opacity " + std::to_string(opacity)).c_str());
+  }
+
+  setOpacity(frontProperty, 0.2);
+  setOpacity(backProperty, 0.2);
+  scene.Render();
+  EXPECT_LT(scene.Mapper->GetTotalVisibility(0), 0.1 * scene.Mapper->GetTotalVisibility(1));
+  view(-1);
+  scene.Render();
+  EXPECT_LT(scene.Mapper->GetTotalVisibility(1), 0.1 * scene.Mapper->GetTotalVisibility(0));
+  ExpectMatchesReference(scene, "seen from -x");
+}
+
+TEST(VolumeMapper, OneVolumeOneHistogram)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 96, 96, 4.0);
+  FrontView(scene.Camera);
+  scene.Render();
+  vtkTable* table = scene.Mapper->GetHistogramTable();
+  EXPECT_EQ(table->GetNumberOfColumns(), 4);
+  EXPECT_EQ(table->GetColumnByName("PET visibility"), nullptr);
+  ExpectMatchesReference(scene, "CT alone");
+  const double alpha = scene.WindowAlphaSum();
+  EXPECT_NEAR(scene.Mapper->GetTotalVisibility(0), alpha, 0.005 * alpha);
+}
+
+TEST(VolumeMapper, EventAfterEveryRenderAndSwitchOff)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  int events = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&events);
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  scene.Mapper->AddObserver(vtkDualVisibilityVolumeMapper::HistogramsUpdatedEvent, counter);
+  scene.Render();
+  scene.Camera->Azimuth(10);
+  scene.Render();
+  EXPECT_EQ(events, 2);
+  vtkNew<vtkFloatArray> with;
+  scene.Window->GetRGBAPixelData(0, 0, 63, 63, 1, with);
+
+  // Accumulation off: no event, and the image is what the stock compositing draws.
+  scene.Mapper->ComputeHistogramsOff();
+  scene.Render();
+  EXPECT_EQ(events, 2);
+  vtkNew<vtkFloatArray> without;
+  scene.Window->GetRGBAPixelData(0, 0, 63, 63, 1, without);
+  for (vtkIdType i = 0; i < with->GetNumberOfValues(); ++i)
+  {
+    ASSERT_EQ(with->GetValue(i), without->GetValue(i)) << "pixel value " << i;
+  }
+  scene.Mapper->ComputeHistogramsOn();
+  scene.Render();
+  EXPECT_EQ(events, 3);
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid());
+}
+
+TEST(VolumeMapper, InvalidHistogramsAreMarkedAndWarnedAbout)
+{
+  struct Case
+  {
+    const char* What;
+    std::string Reason;
+    std::function<void(GPUScene&)> Break;
+    std::function<void(GPUScene&)> Mend;
+  };
+  const std::vector<Case> cases = {
+    { "image sample distance", "ImageSampleDistance",
+      [](GPUScene& s) { s.Mapper->SetImageSampleDistance(2.0f); },
+      [](GPUScene& s) { s.Mapper->SetImageSampleDistance(1.0f); } },
+    { "cropping", "cropping", [](GPUScene& s) { s.Mapper->CroppingOn(); },
+      [](GPUScene& s) { s.Mapper->CroppingOff(); } },
+  };
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(scene.Mapper);
+  for (const Case& c : cases)
+  {
+    c.Break(scene);
+    scene.Render();
+    EXPECT_FALSE(scene.Mapper->GetHistogramsValid()) << c.What;
+    EXPECT_NE(std::string(scene.Mapper->GetInvalidReason()).find(c.Reason), std::string::npos)
+      << c.What << ": " << scene.Mapper->GetInvalidReason();
+    EXPECT_TRUE(messages->HasWarning(c.Reason)) << c.What << "\n" << messages->Summary();
+    EXPECT_EQ(scene.Mapper->GetHistogramTable()->GetNumberOfRows(), 0) << c.What;
+    EXPECT_NE(scene.Mapper->GetHistogramTable()->GetFieldData()->GetAbstractArray("InvalidReason"),
+      nullptr);
+    c.Mend(scene);
+    scene.Render();
+    EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << "after mending " << c.What;
+  }
+  // Warned once per reason, not at every frame.
+  const std::size_t warnings = messages->Warnings.size();
+  scene.Mapper->SetImageSampleDistance(2.0f);
+  scene.Render();
+  scene.Render();
+  EXPECT_EQ(messages->Warnings.size(), warnings);
+}
+
+TEST(VolumeMapper, OtherBlendModesAreMarkedInvalid)
+{
+  // VTK's multi-volume path only composites; a single volume can be drawn as a MIP, but a
+  // MIP has no visibility in the paper's sense.
+  Phantom phantom;
+  GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(scene.Mapper);
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
+  EXPECT_TRUE(messages->HasWarning("composite")) << messages->Summary();
+  scene.Mapper->SetBlendModeToComposite();
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << scene.Mapper->GetInvalidReason();
+}
+
+TEST(VolumeMapper, NaNScalarsAreRefused)
+{
+  Phantom phantom;
+  vtkNew<vtkImageData> pet;
+  pet->DeepCopy(phantom.PET);
+  vtkFloatArray::SafeDownCast(pet->GetPointData()->GetScalars())->SetValue(123, NAN);
+  GPUScene scene(phantom.CT, pet, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(scene.Mapper);
+  FrontView(scene.Camera);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
+  EXPECT_TRUE(messages->HasWarning("NaN")) << messages->Summary();
+}
+
+// --- Image regression tests against baselines in Rendering/Testing/Data/Baseline -------------
+namespace
+{
+
+void ExpectImageMatchesBaseline(vtkRenderWindow* window, const std::string& name)
+{
+  const std::string baseline = std::string(DUALVISIBILITY_BASELINE_DIR) + "/" + name + ".png";
+  const double error = CompareWithBaseline(window, baseline, DUALVISIBILITY_TEST_OUTPUT_DIR, name);
+  ASSERT_GE(error, 0.0) << "no baseline " << baseline << "; the image is in "
+                        << DUALVISIBILITY_TEST_OUTPUT_DIR << "/" << name << ".png";
+  // VTK's regression threshold (vtkRegressionTestImage): 10.
+  EXPECT_LE(error, 10.0) << name << ": see " << DUALVISIBILITY_TEST_OUTPUT_DIR << "/" << name
+                         << ".diff.png";
+}
+
+struct PresetPhantom
+{
+  vtkNew<vtkPETCTPhantomSource> Source;
+  vtkSmartPointer<vtkImageData> CT, PET;
+  vtkSmartPointer<vtkVolumeProperty> CTProperty = dualvis::MakeCTPreset();
+  vtkSmartPointer<vtkVolumeProperty> PETProperty = dualvis::MakePETPreset();
+
+  PresetPhantom()
+  {
+    this->Source->Update();
+    this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
+    this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
+  }
+};
+
+void BodyView(vtkCamera* camera)
+{
+  camera->SetFocalPoint(0, 0, 458);
+  camera->SetPosition(-900, -1700, 700);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(1200, 2800);
+}
+
+} // namespace
+
+TEST(VolumeMapperImage, TwoVolumesComposited)
+{
+  PresetPhantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 240, 320, 2.0);
+  BodyView(scene.Camera);
+  scene.Render();
+  ExpectImageMatchesBaseline(scene.Window, "TestDualVisibilityTwoVolumes");
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid());
+}
+
+TEST(VolumeMapperImage, ClipPlane)
+{
+  PresetPhantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 240, 320, 2.0);
+  BodyView(scene.Camera);
+  vtkNew<vtkPlane> coronal;
+  coronal->SetOrigin(0, -20, 0);
+  coronal->SetNormal(0, 1, 0); // cut the anterior body away: organs open to view
+  scene.Mapper->AddClippingPlane(coronal);
+  scene.Render();
+  ExpectImageMatchesBaseline(scene.Window, "TestDualVisibilityClipPlane");
+}
+
+TEST(VolumeMapperImage, SingleVolume)
+{
+  PresetPhantom phantom;
+  GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 240, 320, 2.0);
+  BodyView(scene.Camera);
+  scene.Render();
+  ExpectImageMatchesBaseline(scene.Window, "TestDualVisibilitySingleVolume");
+  EXPECT_EQ(scene.Mapper->GetHistogramTable()->GetNumberOfColumns(), 4);
 }

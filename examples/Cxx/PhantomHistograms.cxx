@@ -1,33 +1,41 @@
-// The main job on the built-in default: the PET-CT phantom's dual visibility histograms from
-// the CPU reference, written as a composited image (PNG), a table (CSV) and a chart (PNG).
+// The main job on the built-in default: the PET-CT phantom drawn by vtkDualVisibilityVolumeMapper
+// (CT and PET composited on the GPU, both visibility histograms filled in the same pass), and
+// the CPU reference for the same view. Writes:
+//   phantom_render.png          the GPU rendering
+//   phantom_histograms.csv      the GPU histogram table
+//   phantom_histograms.png      the two histograms, plotted
+//   phantom_cpu_reference.png   the CPU reference's composited image of the same view
 //
 //   PhantomHistograms [output-folder] [image-size]
+#include "dualvisTransferFunctionPresets.h"
 #include "vtkDualVisibilityHistogramFilter.h"
+#include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 
 #include <vtkAxis.h>
 #include <vtkCamera.h>
 #include <vtkChartMatrix.h>
 #include <vtkChartXY.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkDelimitedTextWriter.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkMultiVolume.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
-#include <vtkPiecewiseFunction.h>
 #include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkTable.h>
-#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVector.h>
+#include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -36,52 +44,6 @@
 
 namespace
 {
-
-// Soft tissue faint, bone bright, lungs and air transparent.
-vtkNew<vtkVolumeProperty> CTProperty()
-{
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(-1000, 0.0);
-  opacity->AddPoint(-200, 0.0);
-  opacity->AddPoint(0, 0.015);
-  opacity->AddPoint(100, 0.03);
-  opacity->AddPoint(300, 0.08);
-  opacity->AddPoint(1500, 0.5);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(-1000, 0.0, 0.0, 0.0);
-  color->AddRGBPoint(-100, 0.55, 0.35, 0.25);
-  color->AddRGBPoint(100, 0.85, 0.6, 0.5);
-  color->AddRGBPoint(400, 0.95, 0.9, 0.8);
-  color->AddRGBPoint(1500, 1.0, 1.0, 1.0);
-  property->SetScalarOpacity(opacity);
-  property->SetColor(color);
-  property->SetScalarOpacityUnitDistance(4.0);
-  property->SetInterpolationTypeToLinear();
-  return property;
-}
-
-// PET: uptake above the background shows, hot lesions opaque, in a "hot metal" ramp.
-vtkNew<vtkVolumeProperty> PETProperty()
-{
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(2.0, 0.0);
-  opacity->AddPoint(4.0, 0.2);
-  opacity->AddPoint(10.0, 0.8);
-  opacity->AddPoint(25.0, 1.0);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.2, 0.0, 0.0);
-  color->AddRGBPoint(3.0, 0.9, 0.1, 0.0);
-  color->AddRGBPoint(8.0, 1.0, 0.7, 0.0);
-  color->AddRGBPoint(20.0, 1.0, 1.0, 0.8);
-  property->SetScalarOpacity(opacity);
-  property->SetColor(color);
-  property->SetScalarOpacityUnitDistance(4.0);
-  property->SetInterpolationTypeToLinear();
-  return property;
-}
 
 void WriteImage(vtkImageData* composited, const std::string& path)
 {
@@ -143,52 +105,102 @@ void WriteChart(vtkTable* table, const std::string& path)
 
 } // namespace
 
+void WriteWindow(vtkRenderWindow* window, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+}
+
+double Seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 int main(int argc, char* argv[])
 {
   const std::string folder = argc > 1 ? argv[1] : "out";
-  const int size = argc > 2 ? std::atoi(argv[2]) : 384;
+  const int size = argc > 2 ? std::max(16, std::atoi(argv[2])) : 512;
   mkdir(folder.c_str(), 0755);
 
   vtkNew<vtkPETCTPhantomSource> phantom;
-  vtkNew<vtkDualVisibilityHistogramFilter> histograms;
-  histograms->SetFirstVolumeConnection(phantom->GetOutputPort(0));
-  histograms->SetSecondVolumeConnection(phantom->GetOutputPort(1));
-  vtkNew<vtkVolumeProperty> ct = CTProperty();
-  vtkNew<vtkVolumeProperty> pet = PETProperty();
-  histograms->SetVolumeProperty(0, ct);
-  histograms->SetVolumeProperty(1, pet);
-  histograms->SetHistogramRange(1, 0.0, 25.0);
-  histograms->SetNumberOfBins(128);
-  histograms->SetSampleDistance(2.0);
-  histograms->SetImageSize(size, size);
+  phantom->Update();
+  auto ct = dualvis::MakeCTPreset();
+  auto pet = dualvis::MakePETPreset();
 
-  // A frontal view of the whole body, as a radiologist's MIP would show it.
-  vtkNew<vtkCamera> camera;
+  // GPU: one vtkVolume per modality in a vtkMultiVolume; port 0 CT, port 1 PET.
+  vtkNew<vtkDualVisibilityVolumeMapper> mapper;
+  mapper->SetInputConnection(0, phantom->GetOutputPort(0));
+  mapper->SetInputConnection(1, phantom->GetOutputPort(1));
+  mapper->SetSampleDistance(2.0f);
+  mapper->SetNumberOfBins(128);
+  mapper->SetHistogramRange(1, 0.0, 25.0);
+  vtkNew<vtkVolume> ctVolume, petVolume;
+  ctVolume->SetProperty(ct);
+  petVolume->SetProperty(pet);
+  vtkNew<vtkMultiVolume> volumes;
+  volumes->SetVolume(ctVolume, 0);
+  volumes->SetVolume(petVolume, 1);
+  volumes->SetMapper(mapper);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volumes);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(size, size);
+  window->AddRenderer(renderer);
+  // A frontal view of the whole body.
+  vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 458);
   camera->SetPosition(0, -2000, 458);
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(30);
   camera->SetClippingRange(1500, 2500);
-  histograms->SetCamera(camera);
 
-  const auto start = std::chrono::steady_clock::now();
-  histograms->Update();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  WriteImage(histograms->GetImage(), folder + "/phantom_render.png");
+  auto start = std::chrono::steady_clock::now();
+  window->Render();
+  const double gpuSeconds = Seconds(start);
+  if (!mapper->GetHistogramsValid())
+  {
+    std::cerr << "The GPU histograms are invalid: " << mapper->GetInvalidReason() << "\n";
+    return 1;
+  }
+  WriteWindow(window, folder + "/phantom_render.png");
+  vtkTable* table = mapper->GetHistogramTable();
   vtkNew<vtkDelimitedTextWriter> csv;
   csv->SetFileName((folder + "/phantom_histograms.csv").c_str());
-  csv->SetInputData(histograms->GetHistogramTable());
+  csv->SetInputData(table);
   csv->Write();
-  WriteChart(histograms->GetHistogramTable(), folder + "/phantom_histograms.png");
+  WriteChart(table, folder + "/phantom_histograms.png");
 
-  std::cout << "PET-CT phantom, " << size << " x " << size << " rays, CPU reference: " << seconds
-            << " s\n"
-            << "  CT  total visibility " << histograms->GetTotalVisibility(0) << "\n"
-            << "  PET total visibility " << histograms->GetTotalVisibility(1) << "\n"
-            << "  sum of pixel alpha   " << histograms->GetTotalAlpha() << "\n"
+  // The CPU reference for the same view.
+  vtkNew<vtkDualVisibilityHistogramFilter> reference;
+  reference->SetFirstVolumeConnection(phantom->GetOutputPort(0));
+  reference->SetSecondVolumeConnection(phantom->GetOutputPort(1));
+  reference->SetVolumeProperty(0, ct);
+  reference->SetVolumeProperty(1, pet);
+  reference->SetHistogramRange(1, 0.0, 25.0);
+  reference->SetNumberOfBins(128);
+  reference->SetSampleDistance(2.0);
+  reference->SetImageSize(size, size);
+  reference->SetCamera(camera);
+  start = std::chrono::steady_clock::now();
+  reference->Update();
+  const double cpuSeconds = Seconds(start);
+  WriteImage(reference->GetImage(), folder + "/phantom_cpu_reference.png");
+
+  std::cout << "PET-CT phantom, " << size << " x " << size << " pixels\n"
+            << "                     GPU mapper   CPU reference\n"
+            << "  CT total visibility  " << mapper->GetTotalVisibility(0) << "      "
+            << reference->GetTotalVisibility(0) << "\n"
+            << "  PET total visibility " << mapper->GetTotalVisibility(1) << "      "
+            << reference->GetTotalVisibility(1) << "\n"
+            << "  time (s)             " << gpuSeconds << " (first frame, shader build)   "
+            << cpuSeconds << "\n"
             << "wrote " << folder << "/phantom_render.png, phantom_histograms.csv, "
-            << "phantom_histograms.png\n";
+            << "phantom_histograms.png, phantom_cpu_reference.png\n";
   return 0;
 }
