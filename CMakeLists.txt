@@ -31,7 +31,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # A bare find_package(ParaView) asks for every optional dependency (HDF5, NetCDF, GDAL...).
 find_package(ParaView REQUIRED COMPONENTS RemotingViews)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms FiltersSources
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   IOCore IOImage ImagingCore ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingFreeType
   InteractionStyle TestingRendering WrappingPythonCore)

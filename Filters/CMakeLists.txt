@@ -1,17 +1,16 @@
 set(classes
   vtkDualVisibilityHistogramFilter
-  vtkPETCTPhantomSource)
+  vtkPETCTPhantomSource
+  vtkPETCTTransferFunctionPresets)
 
 set(sources
-  dualvisHistogramTable.cxx
-  dualvisTransferFunctionPresets.cxx)
+  dualvisHistogramTable.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
 set(nowrap_headers
   Core/dualvis/VisibilityMath.h
   dualvisHistogramTable.h
-  dualvisParallel.h
-  dualvisTransferFunctionPresets.h)
+  dualvisParallel.h)
 
 vtk_module_add_module(DualVisibility::Filters
   CLASSES         ${classes}

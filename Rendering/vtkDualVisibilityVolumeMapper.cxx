@@ -257,6 +257,25 @@ bool HasFiniteValuesOnly(vtkDataArray* array)
 }
 } // namespace
 
+void vtkDualVisibilityVolumeMapper::RefreshMultiVolumeBounds(vtkMultiVolume* multi)
+{
+  // vtkMultiVolume caches its bounds and proxy box; when they were computed before the inputs
+  // were updated (the first render of a pipeline, or new data), VTK draws an empty box.
+  vtkMTimeType newestInput = 0;
+  for (int port = 0; port < this->GetInputCount(); ++port)
+  {
+    if (vtkDataSet* input = this->GetTransformedInput(port))
+    {
+      newestInput = std::max(newestInput, input->GetMTime());
+    }
+  }
+  if (multi->GetBoundsTime() < newestInput)
+  {
+    multi->GetVolume(0)->Modified(); // vtkMultiVolume recomputes when a volume changed
+    multi->GetBounds();
+  }
+}
+
 void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& internal = *this->Internal;
@@ -291,6 +310,10 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   renWin->MakeCurrent();
+  if (multiMode)
+  {
+    this->RefreshMultiVolumeBounds(multi);
+  }
 
   // --- Can the histograms be right for this render? ----------------------------------------
   std::string reason;

@@ -46,6 +46,7 @@
 #include <string>
 
 class vtkMatrix4x4;
+class vtkMultiVolume;
 class vtkTable;
 
 class DUALVISIBILITYRENDERING_EXPORT vtkDualVisibilityVolumeMapper
@@ -135,6 +136,7 @@ protected:
   ~vtkDualVisibilityVolumeMapper() override;
 
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+  void RefreshMultiVolumeBounds(vtkMultiVolume* multi);
 
   bool ComputeHistograms = true;
   int NumberOfBins = 256;

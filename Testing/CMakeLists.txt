@@ -33,7 +33,7 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   set(pv_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
     "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>")
-  foreach (script IN ITEMS test_python_import test_plugin_load)
+  foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")
@@ -50,7 +50,7 @@ add_executable(DualVisibilityRenderingTests
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 GTest::gtest_main)
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersSources GTest::gtest_main)
 target_compile_options(DualVisibilityRenderingTests PRIVATE ${DUALVISIBILITY_WARNINGS})
 target_compile_definitions(DualVisibilityRenderingTests PRIVATE
   "DUALVISIBILITY_BASELINE_DIR=\"${PROJECT_SOURCE_DIR}/Rendering/Testing/Data/Baseline\""
@@ -60,3 +60,10 @@ vtk_module_autoinit(TARGETS DualVisibilityRenderingTests MODULES
 gtest_discover_tests(DualVisibilityRenderingTests
   DISCOVERY_MODE PRE_TEST
   TEST_PREFIX "Rendering.")
+# The same mapper in a context without OpenGL 4.3 / SSBOs (Mesa's overrides hide them).
+add_test(NAME Rendering.VolumeMapper.NoShaderStorageBuffers
+  COMMAND DualVisibilityRenderingTests
+          --gtest_filter=VolumeMapper.WithoutShaderStorageBuffersItRendersAndSaysSo)
+set_tests_properties(Rendering.VolumeMapper.NoShaderStorageBuffers PROPERTIES
+  ENVIRONMENT "DUALVISIBILITY_EXPECT_NO_SSBO=1;MESA_GL_VERSION_OVERRIDE=4.2;MESA_EXTENSION_OVERRIDE=-GL_ARB_shader_storage_buffer_object"
+  FAIL_REGULAR_EXPRESSION "SKIPPED")

@@ -2,10 +2,10 @@
 // real OpenGL (Mesa llvmpipe under Xvfb here).
 #include "dualvisGPUScene.h"
 #include "dualvisTestScenes.h"
-#include "dualvisTransferFunctionPresets.h"
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
+#include "vtkPETCTTransferFunctionPresets.h"
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
@@ -19,16 +19,22 @@
 #include <vtkTable.h>
 #include <vtkVolumeProperty.h>
 
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkMultiVolume.h>
 #include <vtkPlaneCollection.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 #include <vtkTransform.h>
 #include <vtkVolume.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -461,11 +467,13 @@ struct PresetPhantom
 {
   vtkNew<vtkPETCTPhantomSource> Source;
   vtkSmartPointer<vtkImageData> CT, PET;
-  vtkSmartPointer<vtkVolumeProperty> CTProperty = dualvis::MakeCTPreset();
-  vtkSmartPointer<vtkVolumeProperty> PETProperty = dualvis::MakePETPreset();
+  vtkNew<vtkVolumeProperty> CTProperty;
+  vtkNew<vtkVolumeProperty> PETProperty;
 
   PresetPhantom()
   {
+    vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty);
+    vtkPETCTTransferFunctionPresets::ApplyPET(this->PETProperty);
     this->Source->Update();
     this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
     this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
@@ -514,4 +522,100 @@ TEST(VolumeMapperImage, SingleVolume)
   scene.Render();
   ExpectImageMatchesBaseline(scene.Window, "TestDualVisibilitySingleVolume");
   EXPECT_EQ(scene.Mapper->GetHistogramTable()->GetNumberOfColumns(), 4);
+}
+
+TEST(VolumeMapper, DepthPeelingWithTranslucentGeometryIsMarkedInvalid)
+{
+  // Volumetric depth peeling draws the volume inside the peeling pass, ray segment by ray
+  // segment: the visibility of a segment would miss what earlier segments accumulated.
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0, -200, 458);
+  sphere->SetRadius(100);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> translucent;
+  translucent->SetMapper(sphereMapper);
+  translucent->GetProperty()->SetOpacity(0.4);
+  scene.Renderer->AddActor(translucent);
+  scene.Renderer->UseDepthPeelingOn();
+  scene.Renderer->UseDepthPeelingForVolumesOn();
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(scene.Mapper);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
+  EXPECT_TRUE(messages->HasWarning("depth peeling")) << messages->Summary();
+
+  // Without peeling for volumes the volume is drawn whole, and the histograms are valid.
+  scene.Renderer->UseDepthPeelingForVolumesOff();
+  scene.Render();
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << scene.Mapper->GetInvalidReason();
+}
+
+TEST(VolumeMapper, WithoutShaderStorageBuffersItRendersAndSaysSo)
+{
+  // Run by the ctest "Rendering.VolumeMapper.NoShaderStorageBuffers", which hides OpenGL 4.3
+  // and GL_ARB_shader_storage_buffer_object from Mesa (MESA_GL_VERSION_OVERRIDE,
+  // MESA_EXTENSION_OVERRIDE).
+  if (!std::getenv("DUALVISIBILITY_EXPECT_NO_SSBO"))
+  {
+    GTEST_SKIP() << "needs a context without SSBOs: see the ctest NoShaderStorageBuffers";
+  }
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(scene.Mapper);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
+  EXPECT_TRUE(messages->HasWarning("OpenGL 4.3")) << messages->Summary();
+  EXPECT_GT(scene.WindowAlphaSum(), 100.0) << "the volumes are still drawn";
+}
+
+TEST(VolumeMapper, FirstRenderOfAPipelineDrawsAndCounts)
+{
+  // vtkMultiVolume caches bounds computed before the mapper updates its inputs; on the first
+  // render of a pipeline VTK's stock mapper draws nothing. Ours refreshes them.
+  vtkNew<vtkPETCTPhantomSource> source;
+  source->SetCTDimensions(64, 40, 116);
+  source->SetPETDimensions(32, 20, 58);
+  source->FitSpacingToBody();
+  auto ct = MakeRampProperty(-300, 300, 0.15, 8.0);
+  auto pet = MakeRampProperty(1.5, 20, 0.6, 8.0);
+  vtkNew<vtkDualVisibilityVolumeMapper> mapper;
+  mapper->SetInputConnection(0, source->GetOutputPort(0));
+  mapper->SetInputConnection(1, source->GetOutputPort(1));
+  mapper->SetSampleDistance(4.0f);
+  vtkNew<vtkVolume> ctVolume, petVolume;
+  ctVolume->SetProperty(ct);
+  petVolume->SetProperty(pet);
+  vtkNew<vtkMultiVolume> volumes;
+  volumes->SetVolume(ctVolume, 0);
+  volumes->SetVolume(petVolume, 1);
+  volumes->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volumes);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(64, 64);
+  window->AddRenderer(renderer);
+  FrontView(renderer->GetActiveCamera());
+  window->Render();
+  ASSERT_TRUE(mapper->GetHistogramsValid()) << mapper->GetInvalidReason();
+  EXPECT_GT(mapper->GetTotalVisibility(0), 100.0);
+
+  vtkNew<vtkDualVisibilityHistogramFilter> reference;
+  reference->SetFirstVolumeConnection(source->GetOutputPort(0));
+  reference->SetSecondVolumeConnection(source->GetOutputPort(1));
+  reference->SetVolumeProperty(0, ct);
+  reference->SetVolumeProperty(1, pet);
+  reference->SetSampleDistance(4.0);
+  reference->SetImageSize(64, 64);
+  reference->SetCamera(renderer->GetActiveCamera());
+  reference->Update();
+  EXPECT_NEAR(mapper->GetTotalVisibility(0), reference->GetTotalVisibility(0),
+    0.01 * reference->GetTotalVisibility(0));
+  EXPECT_NEAR(mapper->GetTotalVisibility(1), reference->GetTotalVisibility(1),
+    0.01 * reference->GetTotalVisibility(1));
 }

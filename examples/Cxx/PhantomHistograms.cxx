@@ -7,10 +7,10 @@
 //   phantom_cpu_reference.png   the CPU reference's composited image of the same view
 //
 //   PhantomHistograms [output-folder] [image-size]
-#include "dualvisTransferFunctionPresets.h"
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
+#include "vtkPETCTTransferFunctionPresets.h"
 
 #include <vtkAxis.h>
 #include <vtkCamera.h>
@@ -129,8 +129,10 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkPETCTPhantomSource> phantom;
   phantom->Update();
-  auto ct = dualvis::MakeCTPreset();
-  auto pet = dualvis::MakePETPreset();
+  vtkNew<vtkVolumeProperty> ct;
+  vtkPETCTTransferFunctionPresets::ApplyCT(ct);
+  vtkNew<vtkVolumeProperty> pet;
+  vtkPETCTTransferFunctionPresets::ApplyPET(pet);
 
   // GPU: one vtkVolume per modality in a vtkMultiVolume; port 0 CT, port 1 PET.
   vtkNew<vtkDualVisibilityVolumeMapper> mapper;

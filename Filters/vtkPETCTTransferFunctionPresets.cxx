@@ -1,16 +1,15 @@
-#include "dualvisTransferFunctionPresets.h"
+#include "vtkPETCTTransferFunctionPresets.h"
 
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkVolumeProperty.h>
 
-namespace dualvis
-{
+vtkStandardNewMacro(vtkPETCTTransferFunctionPresets);
 
-vtkSmartPointer<vtkVolumeProperty> MakeCTPreset(double unitDistance)
+void vtkPETCTTransferFunctionPresets::ApplyCT(vtkVolumeProperty* property, double unitDistance)
 {
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(-1000, 0.0);
   opacity->AddPoint(-200, 0.0);
@@ -28,12 +27,10 @@ vtkSmartPointer<vtkVolumeProperty> MakeCTPreset(double unitDistance)
   property->SetColor(color);
   property->SetScalarOpacityUnitDistance(unitDistance);
   property->SetInterpolationTypeToLinear();
-  return property;
 }
 
-vtkSmartPointer<vtkVolumeProperty> MakePETPreset(double unitDistance)
+void vtkPETCTTransferFunctionPresets::ApplyPET(vtkVolumeProperty* property, double unitDistance)
 {
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0.0, 0.0);
   opacity->AddPoint(2.0, 0.0);
@@ -49,7 +46,4 @@ vtkSmartPointer<vtkVolumeProperty> MakePETPreset(double unitDistance)
   property->SetColor(color);
   property->SetScalarOpacityUnitDistance(unitDistance);
   property->SetInterpolationTypeToLinear();
-  return property;
 }
-
-} // namespace dualvis
