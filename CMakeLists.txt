@@ -46,8 +46,10 @@ set(DUALVISIBILITY_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
   REQUEST_MODULES   DualVisibility::Filters
                     DualVisibility::Rendering
+                    DualVisibility::Representation
   PROVIDES_MODULES  dualvisibility_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

@@ -2,5 +2,10 @@ paraview_add_plugin(DualVisibility
   VERSION             "${PROJECT_VERSION}"
   # The help pages need Qt's xmlpatterns, which Debian ships separately; not worth a dependency.
   XML_DOCUMENTATION   OFF
+  REQUIRED_ON_CLIENT
+  REQUIRED_ON_SERVER
   MODULES             DualVisibility::Filters
-  SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityFilters.xml")
+                      DualVisibility::Rendering
+                      DualVisibility::Representation
+  SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityFilters.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityRepresentation.xml")

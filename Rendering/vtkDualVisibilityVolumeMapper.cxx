@@ -350,6 +350,12 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     reason = "this OpenGL context lacks OpenGL 4.3 / GL_ARB_shader_storage_buffer_object";
   }
+  else if (multiMode &&
+    multi->GetVolume(0)->GetProperty()->HasGradientOpacity() !=
+      multi->GetVolume(1)->GetProperty()->HasGradientOpacity())
+  {
+    reason = "VTK's multi-volume path draws nothing when only one volume has gradient opacity";
+  }
   else if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     reason = "visibility needs composite blending (the blend mode is not composite)";

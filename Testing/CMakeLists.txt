@@ -32,8 +32,10 @@ find_program(PVPYTHON_EXECUTABLE pvpython)
 if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_PLUGIN)
   set(pv_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
-    "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>")
-  foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python)
+    "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>"
+    "DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+  foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python
+                          test_representation)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

@@ -1,7 +1,8 @@
 # The pure-Python part of the `dualvisibility` package, beside the wrapped VTK modules.
 set(package_dir "${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}/dualvisibility")
 set(python_files
-  __init__.py)
+  __init__.py
+  pv.py)
 foreach (file IN LISTS python_files)
   configure_file("dualvisibility/${file}" "${package_dir}/${file}" COPYONLY)
 endforeach ()

@@ -1,0 +1,254 @@
+"""pvpython helpers for the DualVisibility ParaView plugin: load it, show a CT/PET pair with the
+"Dual Visibility Volume" representation, place the ROI box and clip planes, read the
+visibility histograms, and run visibility-guided transfer-function sweeps.
+
+    from dualvisibility import pv
+    pv.load_plugin()
+    display = pv.show_pair(ct_source, pet_source)       # CT port, PET port
+    pv.set_roi_box(display, centre=(-100, -25, 160), size=(120, 120, 140))
+    table = pv.histograms(display)                       # {column name: [values per bin]}
+    rows = pv.sweep(display, [{"pet_threshold": 2.0, "pet_peak": 10.0}, ...],
+                    pet_range=(4.0, 15.0), csv_path="sweep.csv", plot_path="sweep.png")
+"""
+import csv
+import math
+import os
+
+from paraview import servermanager
+from paraview import simple
+
+from .DualVisibilityFilters import vtkPETCTTransferFunctionPresets
+from .DualVisibilityRepresentation import (  # noqa: F401 (makes its classes known to Python)
+    vtkDualVisibilityVolumeRepresentation, vtkVisibilityHistogramSource)
+
+REPRESENTATION = "Dual Visibility Volume"
+_HISTOGRAM_SOURCES = {}
+
+
+def plugin_path():
+    """The plugin library: $DUALVISIBILITY_PLUGIN, else the one built beside this package."""
+    if os.environ.get("DUALVISIBILITY_PLUGIN"):
+        return os.environ["DUALVISIBILITY_PLUGIN"]
+    here = os.path.dirname(os.path.abspath(__file__))  # <lib>/python3/site-packages/dualvisibility
+    lib = os.path.normpath(os.path.join(here, "..", "..", ".."))
+    return os.path.join(lib, "paraview-plugins", "DualVisibility", "DualVisibility.so")
+
+
+def load_plugin(ns=None):
+    """Loads the plugin on the client and, when connected to a server, on the server too."""
+    path = plugin_path()
+    simple.LoadPlugin(path, remote=False, ns=ns)
+    if servermanager.ActiveConnection and servermanager.ActiveConnection.IsRemote():
+        simple.LoadPlugin(path, remote=True, ns=ns)
+    return path
+
+
+def _array_name(port, fallback):
+    info = port.GetDataInformation().GetPointDataInformation()
+    for i in range(info.GetNumberOfArrays()):
+        array = info.GetArrayInformation(i)
+        if array.GetNumberOfComponents() == 1:
+            return array.GetName()
+    return fallback
+
+
+def _preset_points(apply):
+    """RGBPoints and opacity Points lists of a vtkPETCTTransferFunctionPresets preset."""
+    from vtkmodules.vtkRenderingCore import vtkVolumeProperty
+    prop = vtkVolumeProperty()
+    apply(prop)
+    ctf, pwf = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+    rgb, opacity = [], []
+    node = [0.0] * 6
+    for i in range(ctf.GetSize()):
+        ctf.GetNodeValue(i, node)
+        rgb += node[:4]
+    node = [0.0] * 4
+    for i in range(pwf.GetSize()):
+        pwf.GetNodeValue(i, node)
+        opacity += node
+    return rgb, opacity, prop.GetScalarOpacityUnitDistance()
+
+
+def apply_preset(lut, pwf, modality):
+    """Gives ParaView's colour map and opacity function proxies the CT or PET preset."""
+    apply = (vtkPETCTTransferFunctionPresets.ApplyCT if modality == "CT"
+             else vtkPETCTTransferFunctionPresets.ApplyPET)
+    rgb, opacity, unit = _preset_points(apply)
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.RGBPoints = rgb
+    lut.ColorSpace = "RGB"
+    pwf.Points = opacity
+    return unit
+
+
+def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True):
+    """Shows `ct` (a source or an output port) with the Dual Visibility Volume representation,
+    with `pet` as its second volume; returns the display. With presets, both transfer
+    functions start from vtkPETCTTransferFunctionPresets."""
+    view = view or simple.GetActiveViewOrCreate("RenderView")
+    ct_port, pet_port = ct, pet  # a source is its output port 0; OutputPort(s, n) another
+    ct_port.UpdatePipeline()
+    pet_port.UpdatePipeline()
+    ct_array = ct_array or _array_name(ct_port, "HU")
+    pet_array = pet_array or _array_name(pet_port, "SUV")
+    if ct_array == pet_array:
+        raise ValueError("CT and PET arrays are both named %r: ParaView keys colour maps by "
+                         "array name, so they would share one; rename one first" % ct_array)
+    display = simple.Show(ct_port, view)
+    display.SetRepresentationType(REPRESENTATION)
+    display.PETInput = pet_port
+    display.PETColorArrayName = ["POINTS", pet_array]
+    simple.ColorBy(display, ("POINTS", ct_array))
+    ct_lut = simple.GetColorTransferFunction(ct_array)
+    ct_pwf = simple.GetOpacityTransferFunction(ct_array)
+    pet_lut = simple.GetColorTransferFunction(pet_array)
+    pet_pwf = simple.GetOpacityTransferFunction(pet_array)
+    display.PETLookupTable = pet_lut
+    display.PETScalarOpacityFunction = pet_pwf
+    if presets:
+        display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT")
+        display.PETScalarOpacityUnitDistance = apply_preset(pet_lut, pet_pwf, "PET")
+    return display
+
+
+def _ct_bounds(display):
+    return display.Input.GetDataInformation().GetBounds()
+
+
+def set_roi_box(display, centre, size, rotation=(0.0, 0.0, 0.0), enabled=True):
+    """Places the ROI cuboid (counting only) at `centre` with edge lengths `size` (world units)
+    and `rotation` (degrees about X, Y, Z, applied Z, X, Y like ParaView's box widget)."""
+    b = _ct_bounds(display)
+    scale = [size[a] / max(b[2 * a + 1] - b[2 * a], 1e-12) for a in range(3)]
+    mid = [0.5 * (b[2 * a] + b[2 * a + 1]) * scale[a] for a in range(3)]  # S * centre(bounds)
+    rx, ry, rz = (math.radians(r) for r in rotation)
+
+    def rot(v, axis, angle):
+        c, s = math.cos(angle), math.sin(angle)
+        x, y, z = v
+        if axis == 0:
+            return [x, c * y - s * z, s * y + c * z]
+        if axis == 1:
+            return [c * x + s * z, y, -s * x + c * z]
+        return [c * x - s * y, s * x + c * y, z]
+
+    turned = rot(rot(rot(mid, 1, ry), 0, rx), 2, rz)  # Rz Rx Ry applied to S * centre
+    display.ROIScale = scale
+    display.ROIRotation = list(rotation)
+    display.ROIPosition = [centre[a] - turned[a] for a in range(3)]
+    display.UseROI = 1 if enabled else 0
+
+
+def set_clip_plane(display, index, origin, normal, enabled=True):
+    """Clip plane 1 or 2: keeps the side the normal points to; cuts drawing and counting."""
+    setattr(display, "ClipPlane%dOrigin" % index, list(origin))
+    setattr(display, "ClipPlane%dNormal" % index, list(normal))
+    setattr(display, "UseClipPlane%d" % index, 1 if enabled else 0)
+
+
+def histogram_source(display):
+    """The "Visibility Histograms" source on the display's CT (created once)."""
+    ct = display.Input
+    key = (ct.GetGlobalIDAsString(), getattr(ct, "Port", 0))
+    if key not in _HISTOGRAM_SOURCES:
+        _HISTOGRAM_SOURCES[key] = simple.VisibilityHistograms(Input=display.Input)
+    return _HISTOGRAM_SOURCES[key]
+
+
+def histogram_table(display, view=None):
+    """Renders the view, then fetches the histogram vtkTable to this process."""
+    simple.Render(view or simple.GetActiveView())
+    source = histogram_source(display)
+    source.MarkModified(source)
+    source.UpdatePipeline()
+    return servermanager.Fetch(source)
+
+
+def table_columns(table):
+    """A vtkTable as {column name: list of values}."""
+    return {table.GetColumnName(c): [table.GetColumn(c).GetValue(r)
+                                     for r in range(table.GetNumberOfRows())]
+            for c in range(table.GetNumberOfColumns())}
+
+
+def histograms(display, view=None):
+    """The histograms after a render, as {column name: [values per bin]}; raises if invalid."""
+    table = histogram_table(display, view)
+    reason = table.GetFieldData().GetAbstractArray("InvalidReason")
+    if reason is not None and table.GetNumberOfRows() == 0:
+        raise RuntimeError("visibility histograms invalid: " + reason.GetValue(0))
+    return table_columns(table)
+
+
+def visible_fraction(columns, modality, low, high):
+    """Share of a modality's visibility in bins whose value lies in [low, high]."""
+    values = columns[modality + " value"]
+    visibility = columns[modality + " visibility"]
+    total = sum(visibility)
+    inside = sum(v for x, v in zip(values, visibility) if low <= x <= high)
+    return inside / total if total > 0 else 0.0
+
+
+def set_pet_ramp(display, threshold, peak, opacity=1.0):
+    """PET opacity: 0 up to `threshold` SUV, rising linearly to `opacity` at `peak`."""
+    pwf = display.PETScalarOpacityFunction
+    pwf.Points = [0.0, 0.0, 0.5, 0.0, threshold, 0.0, 0.5, 0.0,
+                  peak, opacity, 0.5, 0.0, max(peak * 4.0, peak + 1.0), opacity, 0.5, 0.0]
+
+
+def set_ct_window(display, level, width, opacity=0.3):
+    """CT opacity: a ramp across the window [level - width/2, level + width/2] (HU)."""
+    pwf = display.ScalarOpacityFunction
+    low, high = level - 0.5 * width, level + 0.5 * width
+    pwf.Points = [-3000.0, 0.0, 0.5, 0.0, low, 0.0, 0.5, 0.0,
+                  high, opacity, 0.5, 0.0, 4000.0, opacity, 0.5, 0.0]
+
+
+def sweep(display, settings, pet_range=(4.0, 15.0), view=None, csv_path=None, plot_path=None):
+    """Visibility-guided transfer-function sweep. Each setting is a dict with any of
+    pet_threshold, pet_peak (SUV), ct_level, ct_width (HU). For each: render, read both
+    histograms, and summarise: the visible fraction of PET values in `pet_range` (inside the
+    ROI if one is on), total CT and PET visibility. Returns the rows; writes CSV and a plot."""
+    view = view or simple.GetActiveView()
+    rows = []
+    for setting in settings:
+        if "pet_threshold" in setting or "pet_peak" in setting:
+            set_pet_ramp(display, setting.get("pet_threshold", 2.0), setting.get("pet_peak", 10.0))
+        if "ct_level" in setting or "ct_width" in setting:
+            set_ct_window(display, setting.get("ct_level", 40.0), setting.get("ct_width", 400.0))
+        columns = histograms(display, view)
+        row = dict(setting)
+        row["pet_visible_fraction_in_range"] = visible_fraction(columns, "PET", *pet_range)
+        row["ct_total_visibility"] = sum(columns["CT visibility"])
+        row["pet_total_visibility"] = sum(columns["PET visibility"])
+        rows.append(row)
+    names = []
+    for row in rows:
+        names += [k for k in row if k not in names]
+    if csv_path:
+        with open(csv_path, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=names)
+            writer.writeheader()
+            writer.writerows(rows)
+    if plot_path:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        figure, ax = plt.subplots(figsize=(7, 4))
+        x = list(range(len(rows)))
+        ax.plot(x, [r["pet_visible_fraction_in_range"] for r in rows], "o-", color="darkorange",
+                label="PET visibility share, SUV %g to %g" % tuple(pet_range))
+        ax.set_xlabel("setting")
+        ax.set_xticks(x)
+        ax.set_xticklabels([", ".join("%s=%g" % (k, v) for k, v in s.items()) for s in settings],
+                           rotation=30, ha="right", fontsize=7)
+        ax.set_ylabel("visible fraction")
+        ax2 = ax.twinx()
+        ax2.plot(x, [r["ct_total_visibility"] for r in rows], "s--", color="dimgray",
+                 label="CT total visibility")
+        ax2.set_ylabel("CT total visibility")
+        figure.legend(loc="upper right", fontsize=8)
+        figure.tight_layout()
+        figure.savefig(plot_path, dpi=100)
+    return rows

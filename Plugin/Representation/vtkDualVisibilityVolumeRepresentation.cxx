@@ -1,0 +1,434 @@
+#include "vtkDualVisibilityVolumeRepresentation.h"
+
+#include "dualvisHistogramRegistry.h"
+#include "vtkDualVisibilityVolumeMapper.h"
+#include "vtkPETCTTransferFunctionPresets.h"
+
+#include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
+#include <vtkCallbackCommand.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDataObject.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMatrix4x4.h>
+#include <vtkMultiProcessController.h>
+#include <vtkMultiVolume.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutlineSource.h>
+#include <vtkPVRenderView.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTransform.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkDualVisibilityVolumeRepresentation);
+
+namespace
+{
+// Data delivery ports of vtkPVRenderView: 0 CT, 1 outline (as ParaView's volume), 2 PET.
+constexpr int CTPort = 0;
+constexpr int OutlinePort = 1;
+constexpr int PETPort = 2;
+
+bool HasPoints(vtkImageData* image)
+{
+  return image && image->GetNumberOfPoints() > 0;
+}
+} // namespace
+
+vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
+{
+  this->SetNumberOfInputPorts(2);
+  vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty);
+  vtkPETCTTransferFunctionPresets::ApplyPET(this->PETPresetProperty);
+  // The preset's functions, not a deep copy (which would add a gradient opacity function and
+  // make VTK's multi-volume path refuse to draw).
+  this->PETProperty->SetColor(this->PETPresetProperty->GetRGBTransferFunction());
+  this->PETProperty->SetScalarOpacity(this->PETPresetProperty->GetScalarOpacity());
+  this->PETProperty->SetScalarOpacityUnitDistance(
+    this->PETPresetProperty->GetScalarOpacityUnitDistance());
+  this->PETProperty->SetInterpolationTypeToLinear();
+
+  this->CTVolume->SetProperty(this->CTProperty);
+  this->CTVolume->SetMapper(this->Mapper);
+  this->CTPart->SetProperty(this->CTProperty);
+  this->PETPart->SetProperty(this->PETProperty);
+  this->Both->SetVolume(this->CTPart, 0);
+  this->Both->SetVolume(this->PETPart, 1);
+  this->Both->SetMapper(this->Mapper);
+  this->CTVolume->SetVisibility(false);
+  this->Both->SetVisibility(false);
+
+  this->OutlineMapper->SetInputConnection(this->Outline->GetOutputPort());
+  this->OutlineActor->SetMapper(this->OutlineMapper);
+  this->OutlineActor->SetVisibility(false);
+
+  for (vtkPlane* plane : { this->ClipPlanes[0].Get(), this->ClipPlanes[1].Get() })
+  {
+    plane->SetNormal(1, 0, 0);
+  }
+
+  vtkNew<vtkCallbackCommand> publish;
+  publish->SetClientData(this);
+  publish->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<vtkDualVisibilityVolumeRepresentation*>(self)->PublishHistograms(); });
+  this->Mapper->AddObserver(vtkDualVisibilityVolumeMapper::HistogramsUpdatedEvent, publish);
+
+  auto* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    // Each rank would ray cast only its piece: visibility depends on what lies in front of a
+    // sample, possibly on another rank. Say so rather than publish partial histograms.
+    this->Mapper->ComputeHistogramsOff();
+  }
+}
+
+vtkDualVisibilityVolumeRepresentation::~vtkDualVisibilityVolumeRepresentation()
+{
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    dualvis::HistogramRegistry::Withdraw(this->GetInputConnection(0, 0));
+  }
+}
+
+int vtkDualVisibilityVolumeRepresentation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+vtkDualVisibilityVolumeMapper* vtkDualVisibilityVolumeRepresentation::GetMapper()
+{
+  return this->Mapper;
+}
+
+vtkTable* vtkDualVisibilityVolumeRepresentation::GetHistogramTable()
+{
+  return this->Mapper->GetHistogramTable();
+}
+
+vtkVolumeProperty* vtkDualVisibilityVolumeRepresentation::GetVolumeProperty(int port)
+{
+  return port == 0 ? this->CTProperty.Get() : (port == 1 ? this->PETProperty.Get() : nullptr);
+}
+
+// --- Forwarded to the CT volume property ------------------------------------------------------
+void vtkDualVisibilityVolumeRepresentation::SetColor(vtkColorTransferFunction* lut)
+{
+  if (lut)
+  {
+    this->CTProperty->SetColor(lut);
+  }
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetScalarOpacity(vtkPiecewiseFunction* pwf)
+{
+  if (pwf)
+  {
+    this->CTProperty->SetScalarOpacity(pwf);
+  }
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetScalarOpacityUnitDistance(double distance)
+{
+  this->CTProperty->SetScalarOpacityUnitDistance(distance);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetShade(bool shade)
+{
+  this->CTProperty->SetShade(shade);
+  this->PETProperty->SetShade(shade);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetInterpolationType(int type)
+{
+  // ParaView offers cubic (2); VTK's GPU ray caster knows nearest (0) and linear (1).
+  const int vtkType =
+    type == VTK_NEAREST_INTERPOLATION ? VTK_NEAREST_INTERPOLATION : VTK_LINEAR_INTERPOLATION;
+  this->CTProperty->SetInterpolationType(vtkType);
+  this->PETProperty->SetInterpolationType(vtkType);
+}
+
+// --- Forwarded to the PET volume property ------------------------------------------------------
+void vtkDualVisibilityVolumeRepresentation::SetPETColor(vtkColorTransferFunction* lut)
+{
+  this->PETProperty->SetColor(lut ? lut : this->PETPresetProperty->GetRGBTransferFunction());
+  if (!lut)
+  {
+    this->PETProperty->SetScalarOpacity(this->PETPresetProperty->GetScalarOpacity());
+  }
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetPETScalarOpacity(vtkPiecewiseFunction* pwf)
+{
+  this->PETProperty->SetScalarOpacity(pwf ? pwf : this->PETPresetProperty->GetScalarOpacity());
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetPETScalarOpacityUnitDistance(double distance)
+{
+  this->PETProperty->SetScalarOpacityUnitDistance(distance);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SelectPETArray(int, int, int, int, const char* name)
+{
+  const std::string value = name ? name : "";
+  if (value != this->PETArrayName)
+  {
+    this->PETArrayName = value;
+    this->MarkModified();
+  }
+}
+
+// --- Forwarded to the mapper --------------------------------------------------------------
+void vtkDualVisibilityVolumeRepresentation::SetNumberOfBins(int bins)
+{
+  this->Mapper->SetNumberOfBins(bins);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetUseClipPlane1(bool use)
+{
+  this->UseClipPlanes[0] = use;
+  this->Modified();
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetClipPlane1Origin(double x, double y, double z)
+{
+  this->ClipPlanes[0]->SetOrigin(x, y, z);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetClipPlane1Normal(double x, double y, double z)
+{
+  this->ClipPlanes[0]->SetNormal(x, y, z);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetUseClipPlane2(bool use)
+{
+  this->UseClipPlanes[1] = use;
+  this->Modified();
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetClipPlane2Origin(double x, double y, double z)
+{
+  this->ClipPlanes[1]->SetOrigin(x, y, z);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetClipPlane2Normal(double x, double y, double z)
+{
+  this->ClipPlanes[1]->SetNormal(x, y, z);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetVisibility(bool visible)
+{
+  this->Superclass::SetVisibility(visible);
+  if (!visible)
+  {
+    this->CTVolume->SetVisibility(false);
+    this->Both->SetVisibility(false);
+    this->OutlineActor->SetVisibility(false);
+  }
+}
+
+// --- Pipeline and delivery -------------------------------------------------------------------
+int vtkDualVisibilityVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->CTCache = vtkSmartPointer<vtkImageData>::New();
+  this->PETCache = vtkSmartPointer<vtkImageData>::New();
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    if (vtkImageData* ct = vtkImageData::GetData(inputVector[0], 0))
+    {
+      this->CTCache->ShallowCopy(ct);
+    }
+  }
+  if (inputVector[1]->GetNumberOfInformationObjects() == 1)
+  {
+    if (vtkImageData* pet = vtkImageData::GetData(inputVector[1], 0))
+    {
+      this->PETCache->ShallowCopy(pet);
+      if (!this->PETArrayName.empty())
+      {
+        this->PETCache->GetPointData()->SetActiveScalars(this->PETArrayName.c_str());
+      }
+    }
+  }
+  if (HasPoints(this->CTCache))
+  {
+    this->CTCache->GetBounds(this->DataBounds);
+    this->Outline->SetBounds(this->DataBounds);
+  }
+  this->CTSize = this->CTCache->GetActualMemorySize();
+  this->PETSize = this->PETCache->GetActualMemorySize();
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request == vtkPVView::REQUEST_UPDATE())
+  {
+    vtkPVRenderView::SetPiece(inInfo, this, this->CTCache, this->CTSize, CTPort);
+    vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, CTPort);
+    this->Outline->Update();
+    vtkPVRenderView::SetPiece(inInfo, this, this->Outline->GetOutputDataObject(0), 0, OutlinePort);
+    vtkPVRenderView::SetPiece(inInfo, this, this->PETCache, this->PETSize, PETPort);
+    vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, PETPort);
+    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
+    vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+  }
+  else if (request == vtkPVView::REQUEST_RENDER())
+  {
+    vtkAlgorithmOutput* ctProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, CTPort);
+    vtkAlgorithmOutput* petProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, PETPort);
+    ctProducer->GetProducer()->Update();
+    petProducer->GetProducer()->Update();
+    auto* ct = vtkImageData::SafeDownCast(ctProducer->GetProducer()->GetOutputDataObject(0));
+    auto* pet = vtkImageData::SafeDownCast(petProducer->GetProducer()->GetOutputDataObject(0));
+    this->OutlineMapper->SetInputConnection(
+      vtkPVRenderView::GetPieceProducer(inInfo, this, OutlinePort));
+    this->Mapper->SetInputConnection(0, HasPoints(ct) ? ctProducer : nullptr);
+    this->Mapper->SetInputConnection(1, HasPoints(pet) ? petProducer : nullptr);
+    this->UpdateMapperParameters(ct, pet);
+  }
+  return 1;
+}
+
+void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
+  vtkImageData* ct, vtkImageData* pet)
+{
+  const bool haveCT = HasPoints(ct);
+  const bool havePET = haveCT && HasPoints(pet);
+  this->CTVolume->SetVisibility(this->GetVisibility() && haveCT && !havePET);
+  this->Both->SetVisibility(this->GetVisibility() && havePET);
+  this->OutlineActor->SetVisibility(this->GetVisibility() && !haveCT);
+  if (!haveCT)
+  {
+    return;
+  }
+
+  // The CT array chosen in ParaView (ColorArrayName) becomes the active scalars: the mapper
+  // reads the active scalars of each input, so each modality has its own array.
+  if (vtkInformation* info = this->GetInputArrayInformation(0))
+  {
+    if (info->Has(vtkDataObject::FIELD_NAME()))
+    {
+      ct->GetPointData()->SetActiveScalars(info->Get(vtkDataObject::FIELD_NAME()));
+    }
+  }
+  if (havePET && !this->PETArrayName.empty())
+  {
+    pet->GetPointData()->SetActiveScalars(this->PETArrayName.c_str());
+  }
+
+  double sampleDistance = this->SampleDistance;
+  if (!(sampleDistance > 0.0))
+  {
+    const double* s = ct->GetSpacing();
+    sampleDistance = 0.5 * std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
+  }
+  this->Mapper->SetSampleDistance(static_cast<float>(sampleDistance));
+
+  // The ROI box: the CT's bounds, then Scale, Rotate (Z, X, Y), Translate as ParaView's widget.
+  this->Mapper->SetROIEnabled(this->UseROI);
+  this->Mapper->SetROIBounds(this->DataBounds);
+  vtkNew<vtkTransform> boxToWorld;
+  boxToWorld->Translate(this->ROIPosition);
+  boxToWorld->RotateZ(this->ROIRotation[2]);
+  boxToWorld->RotateX(this->ROIRotation[0]);
+  boxToWorld->RotateY(this->ROIRotation[1]);
+  boxToWorld->Scale(this->ROIScale);
+  vtkNew<vtkMatrix4x4> matrix;
+  matrix->DeepCopy(boxToWorld->GetMatrix());
+  this->Mapper->SetROIMatrix(matrix);
+
+  this->Mapper->RemoveAllClippingPlanes();
+  for (int i = 0; i < 2; ++i)
+  {
+    if (this->UseClipPlanes[i])
+    {
+      this->Mapper->AddClippingPlane(this->ClipPlanes[i]);
+    }
+  }
+}
+
+void vtkDualVisibilityVolumeRepresentation::PublishHistograms()
+{
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return;
+  }
+  vtkTable* table = this->Mapper->GetHistogramTable();
+  if (!this->Mapper->GetComputeHistograms())
+  {
+    vtkNew<vtkStringArray> why;
+    why->SetName("InvalidReason");
+    why->InsertNextValue("several MPI ranks: each would count only its piece of the rays");
+    table->Initialize();
+    table->GetFieldData()->AddArray(why);
+  }
+  dualvis::HistogramRegistry::Publish(this->GetInputConnection(0, 0), table);
+}
+
+bool vtkDualVisibilityVolumeRepresentation::AddToView(vtkView* view)
+{
+  auto* renderView = vtkPVRenderView::SafeDownCast(view);
+  if (!renderView)
+  {
+    return false;
+  }
+  vtkRenderer* renderer = renderView->GetRenderer();
+  renderer->AddVolume(this->CTVolume);
+  renderer->AddVolume(this->Both);
+  renderer->AddActor(this->OutlineActor);
+  return this->Superclass::AddToView(view);
+}
+
+bool vtkDualVisibilityVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  auto* renderView = vtkPVRenderView::SafeDownCast(view);
+  if (!renderView)
+  {
+    return false;
+  }
+  vtkRenderer* renderer = renderView->GetRenderer();
+  renderer->RemoveVolume(this->CTVolume);
+  renderer->RemoveVolume(this->Both);
+  renderer->RemoveActor(this->OutlineActor);
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PETArrayName: " << this->PETArrayName << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "UseROI: " << this->UseROI << "\n";
+  os << indent << "ROIPosition: " << this->ROIPosition[0] << " " << this->ROIPosition[1] << " "
+     << this->ROIPosition[2] << "\n";
+  os << indent << "ROIRotation: " << this->ROIRotation[0] << " " << this->ROIRotation[1] << " "
+     << this->ROIRotation[2] << "\n";
+  os << indent << "ROIScale: " << this->ROIScale[0] << " " << this->ROIScale[1] << " "
+     << this->ROIScale[2] << "\n";
+  for (int i = 0; i < 2; ++i)
+  {
+    os << indent << "UseClipPlane" << i + 1 << ": " << this->UseClipPlanes[i] << "\n";
+  }
+  os << indent << "Mapper: " << this->Mapper << "\n";
+}

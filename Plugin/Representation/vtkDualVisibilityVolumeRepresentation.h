@@ -1,0 +1,161 @@
+/**
+ * @class   vtkDualVisibilityVolumeRepresentation
+ * @brief   ParaView representation "Dual Visibility Volume": CT and PET ray cast together,
+ *          with both visibility histograms
+ *
+ * Input 0 is the first volume (the CT, the source being shown), input 1 the second (the PET,
+ * any pipeline source; optional). Both are drawn by vtkDualVisibilityVolumeMapper through a
+ * vtkMultiVolume, each with its own transfer functions, on their own grids in one world frame.
+ * After every render the histogram table is published for vtkVisibilityHistogramSource.
+ *
+ * Properties, grouped by where they go:
+ * - CT volume property: SetColor, SetScalarOpacity, SetScalarOpacityUnitDistance, SetShade,
+ *   SetInterpolationType; the CT array through SetInputArrayToProcess (ColorArrayName);
+ * - PET volume property: SetPETColor, SetPETScalarOpacity, SetPETScalarOpacityUnitDistance;
+ *   the PET array through SelectPETArray; without a PET colour map, the PET preset of
+ *   vtkPETCTTransferFunctionPresets is used;
+ * - the mapper: SampleDistance (0: half the CT's smallest spacing), NumberOfBins;
+ * - ROI cuboid (counting only): UseROI, ROIPosition, ROIRotation (degrees, applied Z, X, Y as
+ *   ParaView's box widget does), ROIScale; the box is the CT's bounds, scaled, rotated and
+ *   moved by these;
+ * - two clip planes (drawing and counting): UseClipPlane1/2, ClipPlane1/2Origin, ...Normal;
+ *   the kept side is where the normal points.
+ *
+ * With several MPI ranks each rank would see only its piece of the rays: the histograms are
+ * then not computed and the table says why.
+ *
+ * @sa vtkDualVisibilityVolumeMapper vtkVisibilityHistogramSource
+ */
+#ifndef vtkDualVisibilityVolumeRepresentation_h
+#define vtkDualVisibilityVolumeRepresentation_h
+
+#include "DualVisibilityRepresentationModule.h"
+#include "vtkNew.h"
+#include "vtkPVDataRepresentation.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkActor;
+class vtkColorTransferFunction;
+class vtkDualVisibilityVolumeMapper;
+class vtkImageData;
+class vtkMultiVolume;
+class vtkOutlineSource;
+class vtkPiecewiseFunction;
+class vtkPlane;
+class vtkPolyDataMapper;
+class vtkTable;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class DUALVISIBILITYREPRESENTATION_EXPORT vtkDualVisibilityVolumeRepresentation
+  : public vtkPVDataRepresentation
+{
+public:
+  static vtkDualVisibilityVolumeRepresentation* New();
+  vtkTypeMacro(vtkDualVisibilityVolumeRepresentation, vtkPVDataRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
+  void SetVisibility(bool visible) override;
+
+  ///@{
+  /// Forwarded to the CT volume property.
+  void SetColor(vtkColorTransferFunction* lut);
+  void SetScalarOpacity(vtkPiecewiseFunction* pwf);
+  void SetScalarOpacityUnitDistance(double distance);
+  void SetShade(bool shade);
+  void SetInterpolationType(int type);
+  ///@}
+
+  ///@{
+  /// Forwarded to the PET volume property; SelectPETArray picks the PET's point array.
+  void SetPETColor(vtkColorTransferFunction* lut);
+  void SetPETScalarOpacity(vtkPiecewiseFunction* pwf);
+  void SetPETScalarOpacityUnitDistance(double distance);
+  void SelectPETArray(int, int, int, int fieldAssociation, const char* name);
+  ///@}
+
+  ///@{
+  /// Forwarded to the mapper. SampleDistance 0 (default) is half the CT's smallest spacing.
+  vtkSetMacro(SampleDistance, double);
+  vtkGetMacro(SampleDistance, double);
+  void SetNumberOfBins(int bins);
+  ///@}
+
+  ///@{
+  /// The ROI cuboid: the CT's bounds, scaled, rotated and moved (ParaView's box widget).
+  vtkSetMacro(UseROI, bool);
+  vtkGetMacro(UseROI, bool);
+  vtkSetVector3Macro(ROIPosition, double);
+  vtkGetVector3Macro(ROIPosition, double);
+  vtkSetVector3Macro(ROIRotation, double);
+  vtkGetVector3Macro(ROIRotation, double);
+  vtkSetVector3Macro(ROIScale, double);
+  vtkGetVector3Macro(ROIScale, double);
+  ///@}
+
+  ///@{
+  /// Two clip planes, each on or off; they cut drawing and counting.
+  void SetUseClipPlane1(bool use);
+  void SetClipPlane1Origin(double x, double y, double z);
+  void SetClipPlane1Normal(double x, double y, double z);
+  void SetUseClipPlane2(bool use);
+  void SetClipPlane2Origin(double x, double y, double z);
+  void SetClipPlane2Normal(double x, double y, double z);
+  ///@}
+
+  /// The mapper, for scripts that want more than the properties expose.
+  vtkDualVisibilityVolumeMapper* GetMapper();
+  /// The histograms of the last render.
+  vtkTable* GetHistogramTable();
+  /// The volume property of the CT (0) or the PET (1), as the mapper draws them.
+  vtkVolumeProperty* GetVolumeProperty(int port);
+
+protected:
+  vtkDualVisibilityVolumeRepresentation();
+  ~vtkDualVisibilityVolumeRepresentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet);
+  void PublishHistograms();
+
+  vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
+  vtkNew<vtkVolume> CTVolume;  // CT alone (no PET connected)
+  vtkNew<vtkVolume> CTPart;    // CT and PET: port 0 of the multi-volume
+  vtkNew<vtkVolume> PETPart;   // port 1
+  vtkNew<vtkMultiVolume> Both; // CT then PET, per sample
+  vtkNew<vtkVolumeProperty> CTProperty;
+  vtkNew<vtkVolumeProperty> PETProperty;
+  vtkNew<vtkVolumeProperty> PETPresetProperty; // used until a PET colour map is set
+  vtkNew<vtkOutlineSource> Outline;
+  vtkNew<vtkPolyDataMapper> OutlineMapper;
+  vtkNew<vtkActor> OutlineActor; // where no data is here (a client of a remote server)
+  vtkNew<vtkPlane> ClipPlanes[2];
+  bool UseClipPlanes[2] = { false, false };
+
+  vtkSmartPointer<vtkImageData> CTCache;
+  vtkSmartPointer<vtkImageData> PETCache;
+  unsigned long CTSize = 0;
+  unsigned long PETSize = 0;
+  double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };
+  std::string PETArrayName;
+
+  double SampleDistance = 0.0;
+  bool UseROI = false;
+  double ROIPosition[3] = { 0, 0, 0 };
+  double ROIRotation[3] = { 0, 0, 0 };
+  double ROIScale[3] = { 1, 1, 1 };
+
+private:
+  vtkDualVisibilityVolumeRepresentation(const vtkDualVisibilityVolumeRepresentation&) = delete;
+  void operator=(const vtkDualVisibilityVolumeRepresentation&) = delete;
+};
+
+#endif

@@ -1,0 +1,288 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- "Dual Visibility Volume": CT (the shown source) and PET ray cast together, with the two
+         visibility histograms published for the "Visibility Histograms" source. -->
+    <RepresentationProxy name="DualVisibilityVolumeRepresentation"
+                         class="vtkDualVisibilityVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy">
+      <Documentation>
+        Draws the input (CT) and a second volume (PET) in one GPU ray cast, CT then PET at each
+        sample, and fills their visibility histograms in the same pass.
+      </Documentation>
+      <InputProperty command="SetInputConnection" name="Input">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain attribute_type="point" name="input_array_point" number_of_components="1" />
+      </InputProperty>
+      <IntVectorProperty command="SetVisibility" default_values="1" name="Visibility"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty command="SetForceUseCache" default_values="0" name="ForceUseCache"
+                         number_of_elements="1" panel_visibility="never">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetForcedCacheKey" default_values="none" name="ForcedCacheKey"
+                            number_of_elements="1" panel_visibility="never">
+        <DoubleRangeDomain name="range" />
+      </DoubleVectorProperty>
+
+      <!-- CT: forwarded to the CT volume property (shared with ParaView's volume settings). -->
+      <StringVectorProperty command="SetInputArrayToProcess" element_types="0 0 0 0 2"
+                            name="ColorArrayName" number_of_elements="5" no_custom_default="1">
+        <ArrayListDomain attribute_type="Scalars" input_domain_name="input_array_point" name="array_list">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <ProxyProperty command="SetColor" name="LookupTable">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+      </ProxyProperty>
+      <ProxyProperty command="SetScalarOpacity" name="ScalarOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+      </ProxyProperty>
+      <DoubleVectorProperty command="SetScalarOpacityUnitDistance" default_values="1"
+                            name="ScalarOpacityUnitDistance" number_of_elements="1">
+        <BoundsDomain mode="approximate_cell_length" name="bounds">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetShade" default_values="0" name="Shade" number_of_elements="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty command="SetInterpolationType" default_values="1" name="InterpolationType"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Nearest" value="0" />
+          <Entry text="Linear" value="1" />
+          <Entry text="Cubic" value="2" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+
+      <!-- PET: the second input and its own transfer functions. -->
+      <InputProperty command="SetInputConnection" name="PETInput" port_index="1"
+                     panel_widget="input_selector" null_on_empty="1" label="PET">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain attribute_type="point" name="pet_array" number_of_components="1"
+                          optional="1" />
+        <Documentation>The second volume (PET), from any pipeline source, in the same world frame.</Documentation>
+      </InputProperty>
+      <StringVectorProperty command="SelectPETArray" element_types="0 0 0 0 2"
+                            name="PETColorArrayName" label="PET Array" number_of_elements="5"
+                           >
+        <ArrayListDomain attribute_type="Scalars" input_domain_name="pet_array" name="array_list">
+          <RequiredProperties>
+            <Property function="Input" name="PETInput" />
+          </RequiredProperties>
+        </ArrayListDomain>
+      </StringVectorProperty>
+      <ProxyProperty command="SetPETColor" name="PETLookupTable" label="PET Color Map">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables" />
+        </ProxyGroupDomain>
+        <Documentation>The PET colour map (e.g. GetColorTransferFunction('SUV')); its opacity
+          function is PETScalarOpacityFunction. Without one, a PET preset is used.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty command="SetPETScalarOpacity" name="PETScalarOpacityFunction"
+                     label="PET Opacity Function">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions" />
+        </ProxyGroupDomain>
+      </ProxyProperty>
+      <DoubleVectorProperty command="SetPETScalarOpacityUnitDistance" default_values="1"
+                            name="PETScalarOpacityUnitDistance" number_of_elements="1">
+        <BoundsDomain mode="approximate_cell_length" name="bounds">
+          <RequiredProperties>
+            <Property function="Input" name="PETInput" />
+          </RequiredProperties>
+        </BoundsDomain>
+      </DoubleVectorProperty>
+
+      <!-- Forwarded to the mapper. -->
+      <DoubleVectorProperty command="SetSampleDistance" default_values="0" name="SampleDistance"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="0" name="range" />
+        <Documentation>Distance between samples along a ray (world units); 0 is half the CT's
+          smallest spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetNumberOfBins" default_values="256" name="NumberOfBins"
+                         number_of_elements="1">
+        <IntRangeDomain min="1" max="65536" name="range" />
+      </IntVectorProperty>
+
+      <!-- ROI cuboid: restricts counting only. The box is the CT's bounds, scaled, rotated and
+           moved, as ParaView's box widget edits them. -->
+      <IntVectorProperty command="SetUseROI" default_values="0" name="UseROI" label="Use ROI Box"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetROIPosition" default_values="0 0 0" name="ROIPosition"
+                            number_of_elements="3" />
+      <DoubleVectorProperty command="SetROIRotation" default_values="0 0 0" name="ROIRotation"
+                            number_of_elements="3" />
+      <DoubleVectorProperty command="SetROIScale" default_values="1 1 1" name="ROIScale"
+                            number_of_elements="3" />
+      <InputProperty is_internal="1" name="ROIDummyInput" />
+      <InputProperty is_internal="1" name="ClipPlane1DummyInput" />
+      <InputProperty is_internal="1" name="ClipPlane2DummyInput" />
+
+      <!-- Two clip planes: cut drawing and counting; the kept side is where the normal points. -->
+      <IntVectorProperty command="SetUseClipPlane1" default_values="0" name="UseClipPlane1"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetClipPlane1Origin" default_values="0 0 0"
+                            name="ClipPlane1Origin" number_of_elements="3" />
+      <DoubleVectorProperty command="SetClipPlane1Normal" default_values="1 0 0"
+                            name="ClipPlane1Normal" number_of_elements="3" />
+      <IntVectorProperty command="SetUseClipPlane2" default_values="0" name="UseClipPlane2"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetClipPlane2Origin" default_values="0 0 0"
+                            name="ClipPlane2Origin" number_of_elements="3" />
+      <DoubleVectorProperty command="SetClipPlane2Normal" default_values="0 1 0"
+                            name="ClipPlane2Normal" number_of_elements="3" />
+      <Hints>
+        <ProxyList>
+          <Link name="ROIDummyInput" with_property="Input" />
+          <Link name="ClipPlane1DummyInput" with_property="Input" />
+          <Link name="ClipPlane2DummyInput" with_property="Input" />
+        </ProxyList>
+      </Hints>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="DualVisibilityVolume" text="Dual Visibility Volume" />
+      <SubProxy>
+        <Proxy name="DualVisibilityVolume" proxygroup="representations"
+               proxyname="DualVisibilityVolumeRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="DummyInput" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Dual Visibility: PET">
+            <Property name="PETInput" />
+            <Property name="PETColorArrayName" />
+            <Property name="PETLookupTable" />
+            <Property name="PETScalarOpacityFunction" />
+            <Property name="PETScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Dual Visibility Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Dual Visibility: Rays and Histograms">
+            <Property name="SampleDistance" />
+            <Property name="NumberOfBins" />
+            <Property name="UseROI" />
+            <Property name="UseClipPlane1" />
+            <Property name="UseClipPlane2" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Dual Visibility Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="ROI Box (counts only)" panel_widget="InteractiveBox">
+            <Property function="Position" name="ROIPosition" />
+            <Property function="Rotation" name="ROIRotation" />
+            <Property function="Scale" name="ROIScale" />
+            <Property function="Input" name="ROIDummyInput" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="Representation" value="Dual Visibility Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="UseROI" value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Clip Plane 1" panel_widget="InteractivePlane">
+            <Property function="Origin" name="ClipPlane1Origin" />
+            <Property function="Normal" name="ClipPlane1Normal" />
+            <Property function="Input" name="ClipPlane1DummyInput" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="Representation" value="Dual Visibility Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="UseClipPlane1" value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Clip Plane 2" panel_widget="InteractivePlane">
+            <Property function="Origin" name="ClipPlane2Origin" />
+            <Property function="Normal" name="ClipPlane2Normal" />
+            <Property function="Input" name="ClipPlane2DummyInput" />
+            <Hints>
+              <PropertyWidgetDecorator type="CompositeDecorator">
+                <Expression type="and">
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="Representation" value="Dual Visibility Volume" />
+                  <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                           property="UseClipPlane2" value="1" />
+                </Expression>
+              </PropertyWidgetDecorator>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+        <LinkProperties>
+          <Property name="ROIDummyInput" with_property="Input" />
+          <Property name="ClipPlane1DummyInput" with_property="Input" />
+          <Property name="ClipPlane2DummyInput" with_property="Input" />
+        </LinkProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="VisibilityHistograms" class="vtkVisibilityHistogramSource"
+                 label="Visibility Histograms">
+      <Documentation short_help="The visibility histograms of a Dual Visibility Volume">
+        The CT and PET visibility histograms of the "Dual Visibility Volume" that shows this
+        filter's input, updated after every render (columns: bin, CT value, CT visibility,
+        CT visibility fraction, PET value, ...).
+      </Documentation>
+      <InputProperty command="SetInputConnection" name="Input">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+      </InputProperty>
+      <Hints>
+        <LiveSource interval="250" />
+        <View type="XYChartView" />
+        <Plotable />
+        <ShowInMenu category="DualVisibility" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,127 @@
+"""Shared set-up of the pvpython tests of the ParaView plugin: the phantom pipeline shown with
+the Dual Visibility Volume representation, a fixed camera, the CPU reference for the view,
+and image comparison against baselines (VTK's vtkImageDifference, as ParaView's tests use)."""
+import os
+import sys
+
+from paraview import servermanager
+from paraview import simple
+
+from dualvisibility import pv
+
+BASELINES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Plugin",
+                         "Testing", "Data", "Baseline")
+OUTPUT = os.environ.get("DUALVISIBILITY_TEST_OUTPUT", "/tmp")
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAILED: " + message)
+    return condition
+
+
+def finish(name):
+    if failures:
+        print("%s: %d failure(s)" % (name, len(failures)))
+        sys.exit(1)
+    print("%s: ok" % name)
+
+
+def phantom_pipeline():
+    phantom = simple.PETCTPhantom()
+    phantom.CTDimensions = [64, 40, 116]
+    phantom.CTSpacing = [8, 8, 8]
+    phantom.PETDimensions = [32, 20, 58]
+    phantom.PETSpacing = [16, 16, 16]
+    return phantom
+
+
+def render_view(size=(240, 320)):
+    view = simple.CreateRenderView()
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    view.Background = [0, 0, 0]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view
+
+
+def front_camera(view):
+    view.CameraPosition = [0, -1500, 458]
+    view.CameraFocalPoint = [0, 0, 458]
+    view.CameraViewUp = [0, 0, 1]
+    view.CameraViewAngle = 40
+    view.CameraParallelProjection = 0
+
+
+def screenshot(view, name):
+    path = os.path.join(OUTPUT, name + ".png")
+    simple.SaveScreenshot(path, view, ImageResolution=list(view.ViewSize),
+                          TransparentBackground=0)
+    return path
+
+
+def image_difference(path_a, path_b):
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    readers = []
+    for path in (path_a, path_b):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    return difference.GetThresholdedError()
+
+
+def compare_with_baseline(view, name, threshold=10.0):
+    path = screenshot(view, name)
+    baseline = os.path.join(BASELINES, name + ".png")
+    if not check(os.path.exists(baseline), "no baseline %s; the image is %s" % (baseline, path)):
+        return
+    error = image_difference(path, baseline)
+    print("%s: image difference %.3f (threshold %g)" % (name, error, threshold))
+    check(error <= threshold, "%s differs from its baseline by %g" % (name, error))
+
+
+def cpu_reference(display, view, phantom):
+    """The CPU reference (vtkDualVisibilityHistogramFilter) for what the view just drew."""
+    from dualvisibility import vtkDualVisibilityHistogramFilter
+    from vtkmodules.vtkCommonCore import vtkObject  # noqa: F401
+    representation = display.GetClientSideObject().GetActiveRepresentation()
+    mapper = representation.GetMapper()
+    reference = vtkDualVisibilityHistogramFilter()
+    source = phantom.GetClientSideObject()
+    reference.SetFirstVolumeData(source.GetOutputDataObject(0))
+    reference.SetSecondVolumeData(source.GetOutputDataObject(1))
+    reference.SetVolumeProperty(0, representation.GetVolumeProperty(0))
+    reference.SetVolumeProperty(1, representation.GetVolumeProperty(1))
+    reference.SetSampleDistance(mapper.GetSampleDistance())
+    reference.SetNumberOfBins(mapper.GetNumberOfBins())
+    reference.SetImageSize(*view.ViewSize)
+    reference.SetCamera(view.GetRenderer().GetActiveCamera())
+    reference.SetROIEnabled(mapper.GetROIEnabled())
+    reference.SetROIBounds(mapper.GetROIBounds())
+    reference.SetROIMatrix(mapper.GetROIMatrix())
+    reference.SetClippingPlanes(mapper.GetClippingPlanes())
+    reference.Update()
+    return pv.table_columns(reference.GetHistogramTable())
+
+
+def compare_with_reference(columns, reference, what):
+    for modality in ("CT", "PET"):
+        gpu = sum(columns[modality + " visibility"])
+        cpu = sum(reference[modality + " visibility"])
+        l1 = sum(abs(a - b) for a, b in zip(columns[modality + " visibility fraction"],
+                                            reference[modality + " visibility fraction"]))
+        print("%s: %s total GPU %.4f CPU %.4f, L1 of fractions %.4f" % (what, modality, gpu, cpu, l1))
+        check(cpu > 0 and abs(gpu - cpu) <= 0.01 * cpu,
+              "%s: %s total GPU %g vs CPU %g" % (what, modality, gpu, cpu))
+        check(l1 < 0.03, "%s: %s L1 %g" % (what, modality, l1))
