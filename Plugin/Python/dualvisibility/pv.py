@@ -22,7 +22,6 @@ from .DualVisibilityRepresentation import (  # noqa: F401 (makes its classes kno
     vtkDualVisibilityVolumeRepresentation, vtkVisibilityHistogramSource)
 
 REPRESENTATION = "Dual Visibility Volume"
-_HISTOGRAM_SOURCES = {}
 
 
 def plugin_path():
@@ -148,12 +147,13 @@ def set_clip_plane(display, index, origin, normal, enabled=True):
 
 
 def histogram_source(display):
-    """The "Visibility Histograms" source on the display's CT (created once)."""
+    """The "Visibility Histograms" source on the display's CT: the pipeline's own (after a
+    state load, say), else a new one."""
     ct = display.Input
-    key = (ct.GetGlobalIDAsString(), getattr(ct, "Port", 0))
-    if key not in _HISTOGRAM_SOURCES:
-        _HISTOGRAM_SOURCES[key] = simple.VisibilityHistograms(Input=display.Input)
-    return _HISTOGRAM_SOURCES[key]
+    for source in simple.GetSources().values():
+        if source.GetXMLName() == "VisibilityHistograms" and source.Input == ct:
+            return source
+    return simple.VisibilityHistograms(Input=ct)
 
 
 def histogram_table(display, view=None):
