@@ -724,24 +724,20 @@ int vtkDualVisibilityHistogramFilter::RequestData(
       vtkWarningMacro(<< name << " gradient opacity is ignored by the CPU reference.");
     }
 
-    double range[2] = { this->HistogramRanges[m][0], this->HistogramRanges[m][1] };
-    if (this->AutomaticHistogramRanges[m])
+    double range[2];
+    switch (dualvis::ResolveHistogramRange(
+      this->AutomaticHistogramRanges[m], this->HistogramRanges[m], vs.Range, range))
     {
-      range[0] = vs.Range[0];
-      range[1] = vs.Range[1];
-      if (range[1] <= range[0])
-      {
-        vtkWarningMacro(<< name << " volume is constant (" << range[0] << "); its histogram spans "
-                        << range[0] - 0.5 << " to " << range[0] + 0.5 << ".");
-        range[0] -= 0.5;
-        range[1] += 0.5;
-      }
-    }
-    else if (!(range[1] > range[0]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
-    {
-      vtkErrorMacro(<< name << " histogram range [" << range[0] << ", " << range[1]
-                    << "] is empty or not finite.");
-      return 0;
+      case dualvis::RangeStatus::Widened:
+        vtkWarningMacro(<< name << " volume is constant (" << vs.Range[0]
+                        << "); its histogram spans " << range[0] << " to " << range[1] << ".");
+        break;
+      case dualvis::RangeStatus::Invalid:
+        vtkErrorMacro(<< name << " histogram range [" << this->HistogramRanges[m][0] << ", "
+                      << this->HistogramRanges[m][1] << "] is empty or not finite.");
+        return 0;
+      case dualvis::RangeStatus::Ok:
+        break;
     }
 
     VolumeSampler v;

@@ -316,7 +316,10 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // --- Can the histograms be right for this render? ----------------------------------------
-  std::string reason;
+  // Without SSBOs our shader code would not even compile: it is not installed then.
+  const bool supported = GLEW_VERSION_4_3 || GLEW_ARB_shader_storage_buffer_object;
+  std::string reason =
+    supported ? "" : "this OpenGL context lacks OpenGL 4.3 / GL_ARB_shader_storage_buffer_object";
   const int inputs = multiMode ? MaximumInputs : 1;
   std::vector<vtkDataArray*> scalars(inputs, nullptr);
   for (int port = 0; port < inputs && reason.empty(); ++port)
@@ -345,10 +348,6 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   if (!reason.empty())
   {
     // already known
-  }
-  else if (!(GLEW_VERSION_4_3 || GLEW_ARB_shader_storage_buffer_object))
-  {
-    reason = "this OpenGL context lacks OpenGL 4.3 / GL_ARB_shader_storage_buffer_object";
   }
   else if (multiMode &&
     multi->GetVolume(0)->GetProperty()->HasGradientOpacity() !=
@@ -379,7 +378,6 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     reason = "volumetric depth peeling (translucent geometry) splits rays over several passes";
   }
 
-  const bool supported = reason.find("OpenGL 4.3") == std::string::npos;
   if (!supported)
   {
     if (internal.HookedProperty)
@@ -410,13 +408,9 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
         // VTK normalises each texture by the array's finite range; bins are in data units.
         double data[2];
         scalars[port]->GetFiniteRange(data, 0);
-        double range[2] = { this->HistogramRanges[port][0], this->HistogramRanges[port][1] };
-        if (this->AutomaticHistogramRanges[port])
-        {
-          range[0] = data[0];
-          range[1] = data[1] > data[0] ? data[1] : data[0] + 1.0;
-        }
-        if (!(range[1] > range[0]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
+        double range[2];
+        if (dualvis::ResolveHistogramRange(this->AutomaticHistogramRanges[port],
+              this->HistogramRanges[port], data, range) == dualvis::RangeStatus::Invalid)
         {
           reason = "the histogram range of input " + std::to_string(port) + " is empty";
           range[0] = 0.0;

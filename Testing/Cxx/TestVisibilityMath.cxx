@@ -158,3 +158,22 @@ TEST(VisibilityMath, HistogramSumsDoNotDependOnOrder)
   // Rounding to nearest: at most half a unit per sample, far less in practice.
   EXPECT_NEAR(forward.GetTotal(), exact, samples.size() * 0.5 / FixedPointScale);
 }
+
+TEST(VisibilityMath, HistogramRangeResolution)
+{
+  const double set[2] = { 0.0, 25.0 }, data[2] = { -1000.0, 1400.0 }, constant[2] = { 3.0, 3.0 };
+  double range[2];
+  EXPECT_EQ(ResolveHistogramRange(true, set, data, range), RangeStatus::Ok);
+  EXPECT_EQ(range[0], -1000.0);
+  EXPECT_EQ(range[1], 1400.0);
+  EXPECT_EQ(ResolveHistogramRange(false, set, data, range), RangeStatus::Ok);
+  EXPECT_EQ(range[1], 25.0);
+  // Constant data: +-0.5 around the value, so the value falls in the middle bin.
+  EXPECT_EQ(ResolveHistogramRange(true, set, constant, range), RangeStatus::Widened);
+  EXPECT_EQ(range[0], 2.5);
+  EXPECT_EQ(range[1], 3.5);
+  EXPECT_EQ(HistogramBinning(range[0], range[1], 256).Bin(3.0), 128);
+  const double empty[2] = { 5.0, 5.0 }, nan[2] = { 0.0, std::nan("") };
+  EXPECT_EQ(ResolveHistogramRange(false, empty, data, range), RangeStatus::Invalid);
+  EXPECT_EQ(ResolveHistogramRange(false, nan, data, range), RangeStatus::Invalid);
+}

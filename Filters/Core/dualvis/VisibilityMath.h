@@ -80,6 +80,38 @@ private:
   double Scale = 1.0;
 };
 
+/// How a histogram's range was found.
+enum class RangeStatus
+{
+  Ok,      ///< the range set, or the data's finite range
+  Widened, ///< automatic, but the data are constant: +-0.5 around the value
+  Invalid  ///< a set range that is empty or not finite
+};
+
+/// The range a histogram spans: the one the user set, or (automatic) the data's finite range,
+/// widened by 0.5 on both sides when the data are constant so that bins have a width.
+inline RangeStatus ResolveHistogramRange(
+  bool automatic, const double set[2], const double data[2], double range[2])
+{
+  range[0] = automatic ? data[0] : set[0];
+  range[1] = automatic ? data[1] : set[1];
+  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  {
+    return RangeStatus::Invalid;
+  }
+  if (range[1] > range[0])
+  {
+    return RangeStatus::Ok;
+  }
+  if (!automatic)
+  {
+    return RangeStatus::Invalid;
+  }
+  range[0] -= 0.5;
+  range[1] += 0.5;
+  return RangeStatus::Widened;
+}
+
 /// Visibility sums are kept in fixed point with this many fractional bits: 2^-24 (6e-8) per
 /// sample is far below what a histogram shows, and a sample's visibility (at most 1) fits
 /// in 32 bits, which the GPU's uint atomics need. Integer sums are exact and independent of
