@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -161,14 +162,16 @@ int main(int argc, char* argv[])
     probe->SetSize(16, 16);
     probe->Render();
     auto* gl = vtkOpenGLRenderWindow::SafeDownCast(probe);
-    // The first lines name the vendor, renderer and version; the extension list is long.
-    std::string report = gl ? gl->ReportCapabilities() : "?";
-    std::size_t end = 0;
-    for (int line = 0; line < 3 && end != std::string::npos; ++line)
+    // Only the vendor, renderer and version lines; the extension list is long.
+    std::istringstream report(gl ? gl->ReportCapabilities() : "");
+    for (std::string line; std::getline(report, line);)
     {
-      end = report.find('\n', end + 1);
+      if (line.rfind("OpenGL vendor", 0) == 0 || line.rfind("OpenGL renderer", 0) == 0 ||
+        line.rfind("OpenGL version", 0) == 0)
+      {
+        std::printf("%s\n", line.c_str());
+      }
     }
-    std::printf("OpenGL:\n%s\n", report.substr(0, end).c_str());
   }
   std::printf("(a) stock vtkOpenGLGPUVolumeRayCastMapper + vtkMultiVolume, (b) ours, histograms "
               "off, (c) ours, histograms + ROI cuboid.\nMedian frame times in ms; camera "
