@@ -36,6 +36,15 @@ if "--builtin" in sys.argv:
     print("BUILTIN " + json.dumps(show_and_read()))
     sys.exit(0)
 
+# Hold a connection to the X server: an X server resets when its last client leaves (as the
+# built-in run below does), and pvserver connecting in that moment would fail.
+import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401
+from vtkmodules.vtkRenderingCore import vtkRenderWindow  # noqa: E402
+x_connection = vtkRenderWindow()
+x_connection.SetSize(1, 1)
+x_connection.SetOffScreenRendering(True)
+x_connection.Render()
+
 # The built-in reference in its own process (one ParaView session per process, as users run).
 run = subprocess.run([shutil.which("pvpython") or "pvpython", os.path.abspath(__file__),
                       "--builtin"], capture_output=True, text=True, timeout=300)
@@ -71,7 +80,9 @@ try:
 finally:
     server.terminate()
     try:
-        server.wait(timeout=20)
+        rest, _ = server.communicate(timeout=20)
     except subprocess.TimeoutExpired:
         server.kill()
+        rest, _ = server.communicate()
+    print("pvserver said (exit code %s):\n%s" % (server.returncode, (rest or "")[-3000:]))
 t.finish("test_client_server")
