@@ -47,9 +47,11 @@ vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/IO/vtk.module"
   REQUEST_MODULES   DualVisibility::Filters
                     DualVisibility::Rendering
                     DualVisibility::Representation
+                    DualVisibility::IO
   PROVIDES_MODULES  dualvisibility_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

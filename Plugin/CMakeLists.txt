@@ -7,5 +7,7 @@ paraview_add_plugin(DualVisibility
   MODULES             DualVisibility::Filters
                       DualVisibility::Rendering
                       DualVisibility::Representation
+                      DualVisibility::IO
   SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityFilters.xml"
-                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityRepresentation.xml")
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityRepresentation.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityIO.xml")

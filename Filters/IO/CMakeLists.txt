@@ -1,0 +1,31 @@
+include("${CMAKE_CURRENT_SOURCE_DIR}/dualvisFindGDCM.cmake")
+
+set(classes
+  vtkCTBedRemoval
+  vtkPatientFrameImageReader
+  vtkPETCTDICOMReader
+  vtkResamplePETToCTGrid)
+
+set(sources
+  dualvisDICOMSeries.cxx
+  dualvisSUV.cxx)
+
+# Plain C++ (no VTK classes): installed, not wrapped for Python.
+set(nowrap_headers
+  dualvisSUV.h)
+
+# GDCM and the sampling helpers stay inside the module.
+set(private_headers
+  dualvisDICOMSeries.h
+  dualvisImageSampling.h)
+
+vtk_module_add_module(DualVisibility::IO
+  CLASSES         ${classes}
+  SOURCES         ${sources}
+  NOWRAP_HEADERS  ${nowrap_headers}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(DualVisibility::IO
+  PRIVATE
+    gdcmMSFF)
+vtk_module_compile_options(DualVisibility::IO
+  PRIVATE ${DUALVISIBILITY_WARNINGS})

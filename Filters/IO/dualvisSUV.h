@@ -1,0 +1,112 @@
+// Standardised uptake value (SUV) from the DICOM PET tags: plain C++, no VTK, no DICOM library.
+//
+//     SUV = C(t) [Bq/ml] * M [g] / D(t0) [Bq]          (body weight: M = PatientWeight)
+//     D(t0) = RadionuclideTotalDose * 2^(-(t0 - t_inj) / RadionuclideHalfLife)
+//
+// t0 is the time the images are decay corrected to: DecayCorrection START corrects to the
+// start of the series (SeriesDate/Time, or the earliest AcquisitionDate/Time where the series
+// time is missing or later, as the QIBA vendor-neutral pseudo-code says); ADMIN corrects to
+// the injection, so no decay factor applies. The factor returned multiplies the rescaled
+// pixel values (Bq/ml for Units BQML) to give SUV.
+//
+// Variants: lean body mass (Janmahasatian 2005, as PERCIST's SUL, or James 1976) and body
+// surface area (Du Bois 1916) replace M by the lean mass (g) or the area (cm^2).
+// Units CNTS: Philips' private activity concentration scale factor (7053,1009) turns counts
+// into Bq/ml, or the private SUV scale factor (7053,1000) gives body-weight SUV directly.
+// Units GML: the values are body-weight SUV already.
+#ifndef dualvisSUV_h
+#define dualvisSUV_h
+
+#include "DualVisibilityIOModule.h"
+
+#include <limits>
+#include <string>
+
+namespace dualvis
+{
+
+/// Which SUV to compute.
+enum class SUVNormalization
+{
+  BodyWeight = 0,                ///< g/ml: PatientWeight
+  LeanBodyMassJanmahasatian = 1, ///< g/ml: 9270 W / (6680 + 216 BMI), female 8780 + 244 BMI
+  LeanBodyMassJames = 2,         ///< g/ml: 1.10 W - 128 (W/H)^2, female 1.07 W - 148 (W/H)^2
+  BodySurfaceArea = 3            ///< cm^2/ml: Du Bois 0.007184 W^0.425 H^0.725 m^2
+};
+
+/// A short name ("BodyWeight", ...) for field data and messages.
+DUALVISIBILITYIO_EXPORT const char* SUVNormalizationName(SUVNormalization type);
+
+/// The tags that SUV needs, as strings from the file ("" where absent). Numbers are DICOM
+/// DS strings; dates DA (YYYYMMDD), times TM (HHMMSS.FFFFFF), date-times DT.
+struct PETTags
+{
+  std::string Units;                 // (0054,1001) BQML, CNTS, GML, ...
+  std::string DecayCorrection;       // (0054,1102) START, ADMIN, NONE
+  std::string CorrectedImage;        // (0028,0051) multi-valued, e.g. DECY\ATTN\SCAT
+  std::string PatientWeight;         // (0010,1030) kg
+  std::string PatientSize;           // (0010,1020) m
+  std::string PatientSex;            // (0010,0040) M, F, O
+  std::string RadionuclideTotalDose; // (0018,1074) Bq, in the radiopharmaceutical sequence
+  std::string RadionuclideHalfLife;  // (0018,1075) s
+  std::string RadiopharmaceuticalStartDateTime; // (0018,1078) DT
+  std::string RadiopharmaceuticalStartTime;     // (0018,1072) TM
+  std::string SeriesDate;                       // (0008,0021)
+  std::string SeriesTime;                       // (0008,0031)
+  std::string AcquisitionDate;                  // (0008,0022), earliest in the series
+  std::string AcquisitionTime;                  // (0008,0032), earliest in the series
+  std::string PhilipsSUVScaleFactor;            // (7053,1000), private creator "Philips PET..."
+  std::string PhilipsActivityConcentrationScaleFactor; // (7053,1009)
+};
+
+/// Values the user supplies: each one that is set replaces the tag of the same name.
+struct PETOverrides
+{
+  double PatientWeight = 0.0;         ///< kg; 0 = from the file
+  double PatientSize = 0.0;           ///< m; 0 = from the file
+  std::string PatientSex;             ///< "M" or "F"; "" = from the file
+  double RadionuclideTotalDose = 0.0; ///< Bq; 0 = from the file
+  double RadionuclideHalfLife = 0.0;  ///< s; 0 = from the file
+  std::string InjectionDateTime;      ///< DT (YYYYMMDDHHMMSS) or TM; "" = from the file
+  std::string ScanDateTime;           ///< DT or TM of t0; "" = from the file
+};
+
+/// The result: a factor, or an error that names what is missing or wrong.
+struct SUVResult
+{
+  bool Valid = false;
+  double Factor = std::numeric_limits<double>::quiet_NaN(); ///< SUV = Factor * pixel value
+  std::string Error;
+  std::string Warning;          ///< what was assumed or looks wrong, "" if nothing
+  std::string Units;            ///< "g/ml" or "cm2/ml"
+  std::string ScanTimeSource;   ///< "SeriesTime", "AcquisitionTime", "user", or "" (ADMIN)
+  double DecayTime = 0.0;       ///< s between injection and t0 (0 for ADMIN)
+  double DecayedDose = 0.0;     ///< Bq at t0
+  double NormalizingMass = 0.0; ///< g (or cm^2 for BSA) in the numerator
+};
+
+/// Computes the factor for @a type from @a tags, with @a overrides taking precedence.
+DUALVISIBILITYIO_EXPORT SUVResult ComputeSUVFactor(
+  const PETTags& tags, SUVNormalization type, const PETOverrides& overrides = PETOverrides());
+
+/// Lean body mass (kg) from weight (kg), height (m) and sex ('M'/'F'); NaN if unknown sex.
+DUALVISIBILITYIO_EXPORT double LeanBodyMass(
+  double weightKg, double heightM, char sex, SUVNormalization formula);
+
+/// Body surface area (m^2), Du Bois and Du Bois.
+DUALVISIBILITYIO_EXPORT double BodySurfaceArea(double weightKg, double heightM);
+
+/// Seconds since 1970-01-01 of a DICOM date (YYYYMMDD) and time (HHMMSS.FFFFFF, HH:MM:SS,
+/// HHMM or HH). NaN if either does not parse. An empty date counts as 1970-01-01.
+DUALVISIBILITYIO_EXPORT double DICOMDateTimeToSeconds(
+  const std::string& date, const std::string& time);
+
+/// The same for a DICOM DT value (YYYYMMDDHHMMSS.FFFFFF, an optional &ZZXX offset ignored).
+DUALVISIBILITYIO_EXPORT double DICOMDateTimeToSeconds(const std::string& dateTime);
+
+/// A DS string as a number; NaN when empty or not a number.
+DUALVISIBILITYIO_EXPORT double ParseDecimalString(const std::string& value);
+
+} // namespace dualvis
+
+#endif

@@ -1,0 +1,656 @@
+#include "vtkPETCTDICOMReader.h"
+
+#include "dualvisDICOMSeries.h"
+#include "dualvisSUV.h"
+
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+vtkStandardNewMacro(vtkPETCTDICOMReader);
+
+namespace fs = std::filesystem;
+using dualvis::dicom::SliceHeader;
+
+namespace
+{
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Str(const char* s)
+{
+  return s ? std::string(s) : std::string();
+}
+
+void AddString(vtkFieldData* fd, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fd->AddArray(array);
+}
+
+void AddDouble(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fd->AddArray(array);
+}
+
+// Regular files directly in @a folder, sorted by name; hidden files left out.
+std::vector<std::string> ListFiles(const fs::path& folder, std::string& error)
+{
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+  {
+    std::error_code fileError;
+    const std::string name = it->path().filename().string();
+    if (!name.empty() && name[0] != '.' && it->is_regular_file(fileError))
+    {
+      files.push_back(it->path().string());
+    }
+  }
+  if (ec)
+  {
+    error = "cannot list the folder '" + folder.string() + "': " + ec.message();
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+struct SeriesGroup
+{
+  std::string UID;
+  std::vector<SliceHeader> Slices;
+};
+
+std::string Describe(const SeriesGroup& g)
+{
+  const SliceHeader& h = g.Slices.front();
+  std::ostringstream s;
+  s << (g.UID.empty() ? std::string("(no SeriesInstanceUID)") : g.UID) << " ("
+    << (h.Modality.empty() ? std::string("no modality") : h.Modality) << ", " << g.Slices.size()
+    << (g.Slices.size() == 1 ? " slice" : " slices");
+  if (!h.SeriesDescription.empty())
+  {
+    s << ", '" << h.SeriesDescription << "'";
+  }
+  s << ")";
+  return s.str();
+}
+} // namespace
+
+struct vtkPETCTDICOMReader::Internals
+{
+  vtkMTimeType ScanMTime = 0;
+  std::string ScanError;
+  std::vector<SliceHeader> Slices; // the selected series, in file order
+  dualvis::dicom::SeriesGeometry Geometry;
+  std::string Modality;
+  dualvis::SUVResult SUV;
+};
+
+vtkPETCTDICOMReader::vtkPETCTDICOMReader()
+  : SUVFactor(NaN)
+  , AvailableSeries(vtkStringArray::New())
+  , Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkPETCTDICOMReader::~vtkPETCTDICOMReader()
+{
+  this->SetDirectoryName(nullptr);
+  this->SetFileName(nullptr);
+  this->SetFileNames(nullptr);
+  this->SetSeriesInstanceUID(nullptr);
+  this->SetPatientSex(nullptr);
+  this->SetInjectionDateTime(nullptr);
+  this->SetScanDateTime(nullptr);
+  this->AvailableSeries->Delete();
+}
+
+void vtkPETCTDICOMReader::SetFileNames(vtkStringArray* names)
+{
+  if (names == this->FileNames)
+  {
+    return;
+  }
+  if (this->FileNames)
+  {
+    this->FileNames->Delete();
+  }
+  this->FileNames = names;
+  if (names)
+  {
+    names->Register(this);
+  }
+  this->Modified();
+}
+
+void vtkPETCTDICOMReader::AddFileName(const char* name)
+{
+  if (!name)
+  {
+    return;
+  }
+  if (!this->FileNames)
+  {
+    this->FileNames = vtkStringArray::New();
+  }
+  this->FileNames->InsertNextValue(name);
+  this->Modified();
+}
+
+void vtkPETCTDICOMReader::RemoveAllFileNames()
+{
+  if (this->FileNames && this->FileNames->GetNumberOfValues() > 0)
+  {
+    this->FileNames->Initialize();
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkPETCTDICOMReader::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->FileNames)
+  {
+    t = std::max(t, this->FileNames->GetMTime());
+  }
+  return t;
+}
+
+const char* vtkPETCTDICOMReader::GetModality()
+{
+  return this->Internal->Modality.c_str();
+}
+
+int vtkPETCTDICOMReader::GetNumberOfSlices()
+{
+  return static_cast<int>(this->Internal->Slices.size());
+}
+
+int vtkPETCTDICOMReader::CanReadFile(const char* path)
+{
+  if (!path)
+  {
+    return 0;
+  }
+  std::error_code ec;
+  SliceHeader header;
+  if (fs::is_directory(path, ec))
+  {
+    std::string error;
+    const std::vector<std::string> files = ListFiles(path, error);
+    const std::size_t tries = std::min<std::size_t>(files.size(), 32);
+    for (std::size_t i = 0; i < tries; ++i)
+    {
+      if (dualvis::dicom::ReadSliceHeader(files[i], header).empty())
+      {
+        return 1;
+      }
+    }
+    return 0;
+  }
+  return fs::is_regular_file(path, ec) && dualvis::dicom::ReadSliceHeader(path, header).empty() ? 1
+                                                                                                : 0;
+}
+
+bool vtkPETCTDICOMReader::Scan()
+{
+  Internals& in = *this->Internal;
+
+  // Which files, and which series.
+  std::vector<std::string> files;
+  std::string preferredFile; // FileName given as a file: read its series
+  std::string where;         // for messages
+  if (this->FileNames && this->FileNames->GetNumberOfValues() > 0)
+  {
+    for (vtkIdType i = 0; i < this->FileNames->GetNumberOfValues(); ++i)
+    {
+      files.push_back(this->FileNames->GetValue(i));
+    }
+    where = "the " + std::to_string(files.size()) + " files given";
+  }
+  else
+  {
+    std::string folder = Str(this->DirectoryName);
+    const std::string file = Str(this->FileName);
+    std::error_code ec;
+    if (!file.empty())
+    {
+      if (fs::is_directory(file, ec))
+      {
+        folder = file;
+      }
+      else if (fs::is_regular_file(file, ec))
+      {
+        preferredFile = file;
+        folder = fs::path(file).parent_path().string();
+        if (folder.empty())
+        {
+          folder = ".";
+        }
+      }
+      else
+      {
+        in.ScanError = "the file '" + file + "' does not exist";
+        return false;
+      }
+    }
+    if (folder.empty())
+    {
+      in.ScanError = "no input: set FileName, FileNames or DirectoryName";
+      return false;
+    }
+    if (!fs::is_directory(folder, ec))
+    {
+      in.ScanError = "the folder '" + folder + "' does not exist or is not a folder";
+      return false;
+    }
+    std::string error;
+    files = ListFiles(folder, error);
+    if (!error.empty())
+    {
+      in.ScanError = error;
+      return false;
+    }
+    where = "the folder '" + folder + "'";
+    if (files.empty())
+    {
+      in.ScanError = where + " holds no files";
+      return false;
+    }
+  }
+
+  // Headers.
+  std::vector<SliceHeader> headers;
+  std::vector<std::string> skipped;
+  SliceHeader preferred;
+  if (!preferredFile.empty())
+  {
+    const std::string why = dualvis::dicom::ReadSliceHeader(preferredFile, preferred);
+    if (!why.empty())
+    {
+      in.ScanError = "'" + preferredFile + "' is not a DICOM image this reader can read: " + why;
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    SliceHeader h;
+    const std::string why = dualvis::dicom::ReadSliceHeader(files[i], h);
+    if (why.empty())
+    {
+      headers.push_back(std::move(h));
+    }
+    else if (dualvis::dicom::LooksLikeDICOM(files[i]))
+    {
+      // It says it is DICOM and cannot be read: a slice of the series may be lost.
+      in.ScanError = "'" + files[i] +
+        "' starts like a DICOM file but its header cannot be read: " + why +
+        "; the file is truncated or damaged (remove it to read the others)";
+      return false;
+    }
+    else
+    {
+      skipped.push_back("'" + files[i] + "': " + why);
+    }
+    if (i % 16 == 0)
+    {
+      this->UpdateProgress(0.2 * static_cast<double>(i + 1) / static_cast<double>(files.size()));
+    }
+  }
+  if (headers.empty())
+  {
+    in.ScanError = "no DICOM image files in " + where + " (" + std::to_string(skipped.size()) +
+      " skipped; the first: " + skipped.front() + ")";
+    return false;
+  }
+  if (!skipped.empty())
+  {
+    std::ostringstream w;
+    w << "skipped " << skipped.size() << " file(s) in " << where
+      << " that are not DICOM images; the first: " << skipped.front();
+    vtkWarningMacro(<< w.str());
+  }
+
+  // Series.
+  std::map<std::string, SeriesGroup> byUID;
+  for (SliceHeader& h : headers)
+  {
+    SeriesGroup& g = byUID[h.SeriesInstanceUID];
+    g.UID = h.SeriesInstanceUID;
+    g.Slices.push_back(std::move(h));
+  }
+  std::vector<SeriesGroup*> groups;
+  for (auto& entry : byUID)
+  {
+    groups.push_back(&entry.second);
+  }
+  std::stable_sort(groups.begin(), groups.end(),
+    [](const SeriesGroup* a, const SeriesGroup* b) { return a->Slices.size() > b->Slices.size(); });
+  this->AvailableSeries->Initialize();
+  std::string list;
+  for (const SeriesGroup* g : groups)
+  {
+    this->AvailableSeries->InsertNextValue(Describe(*g));
+    list += (list.empty() ? "" : "; ") + Describe(*g);
+  }
+
+  const std::string wanted = Str(this->SeriesInstanceUID);
+  const SeriesGroup* chosen = nullptr;
+  if (!wanted.empty())
+  {
+    const auto it = byUID.find(wanted);
+    if (it == byUID.end())
+    {
+      in.ScanError =
+        "SeriesInstanceUID '" + wanted + "' is not among the series in " + where + ": " + list;
+      return false;
+    }
+    chosen = &it->second;
+  }
+  else if (!preferredFile.empty())
+  {
+    chosen = &byUID[preferred.SeriesInstanceUID];
+  }
+  else if (groups.size() == 1)
+  {
+    chosen = groups.front();
+  }
+  else if (groups[0]->Slices.size() == groups[1]->Slices.size())
+  {
+    in.ScanError = where + " holds " + std::to_string(groups.size()) +
+      " series, two of them with the most slices; set SeriesInstanceUID to one of: " + list;
+    return false;
+  }
+  else
+  {
+    chosen = groups.front();
+    vtkWarningMacro(<< where << " holds " << groups.size()
+                    << " series; reading the one with the most slices, " << Describe(*chosen)
+                    << ". Set SeriesInstanceUID to read another: " << list);
+  }
+
+  // The chosen series makes a volume, or it is refused.
+  const SliceHeader& first = chosen->Slices.front();
+  for (const SliceHeader& h : chosen->Slices)
+  {
+    if (h.NumberOfFrames > 1)
+    {
+      in.ScanError = "'" + h.FileName + "' holds " + std::to_string(h.NumberOfFrames) +
+        " frames: multi-frame (enhanced) DICOM is not supported";
+      return false;
+    }
+    if (h.SamplesPerPixel != 1)
+    {
+      in.ScanError = "'" + h.FileName + "' has " + std::to_string(h.SamplesPerPixel) +
+        " samples per pixel (" + h.PhotometricInterpretation +
+        "): only grey-scale images are supported";
+      return false;
+    }
+    if (h.Modality != first.Modality)
+    {
+      in.ScanError = "the series mixes modalities '" + first.Modality + "' and '" + h.Modality +
+        "' ('" + h.FileName + "')";
+      return false;
+    }
+  }
+  dualvis::dicom::SeriesGeometry geometry =
+    dualvis::dicom::ComputeSeriesGeometry(chosen->Slices, this->SliceSpacingTolerance);
+  if (!geometry.Error.empty())
+  {
+    in.ScanError = "series " + Describe(*chosen) + ": " + geometry.Error;
+    return false;
+  }
+  if (!geometry.Warning.empty())
+  {
+    vtkWarningMacro(<< "series " << Describe(*chosen) << ": " << geometry.Warning);
+  }
+  for (const SliceHeader& h : chosen->Slices)
+  {
+    if (h.FrameOfReferenceUID != first.FrameOfReferenceUID)
+    {
+      vtkWarningMacro(<< "slices of one series name different FrameOfReferenceUIDs ('"
+                      << first.FrameOfReferenceUID << "', '" << h.FrameOfReferenceUID
+                      << "'); the first is reported");
+      break;
+    }
+  }
+  in.Slices = chosen->Slices;
+  in.Geometry = std::move(geometry);
+  in.Modality = first.Modality;
+  in.ScanError.clear();
+  return true;
+}
+
+bool vtkPETCTDICOMReader::ComputeSUV()
+{
+  Internals& in = *this->Internal;
+  in.SUV = dualvis::SUVResult();
+  this->SUVFactor = NaN;
+  if (in.Modality != "PT")
+  {
+    return true;
+  }
+  // The first slice's tags; the earliest acquisition of the series.
+  dualvis::PETTags tags = in.Slices[in.Geometry.Order.front()].PET;
+  double earliest = std::numeric_limits<double>::infinity();
+  for (const SliceHeader& h : in.Slices)
+  {
+    const double t = dualvis::DICOMDateTimeToSeconds(
+      h.PET.AcquisitionDate.empty() ? h.PET.SeriesDate : h.PET.AcquisitionDate,
+      h.PET.AcquisitionTime);
+    if (!std::isnan(t) && t < earliest)
+    {
+      earliest = t;
+      tags.AcquisitionDate = h.PET.AcquisitionDate;
+      tags.AcquisitionTime = h.PET.AcquisitionTime;
+    }
+  }
+  dualvis::PETOverrides user;
+  user.PatientWeight = this->PatientWeight;
+  user.PatientSize = this->PatientSize;
+  user.PatientSex = Str(this->PatientSex);
+  user.RadionuclideTotalDose = this->RadionuclideTotalDose;
+  user.RadionuclideHalfLife = this->RadionuclideHalfLife;
+  user.InjectionDateTime = Str(this->InjectionDateTime);
+  user.ScanDateTime = Str(this->ScanDateTime);
+  in.SUV = dualvis::ComputeSUVFactor(
+    tags, static_cast<dualvis::SUVNormalization>(this->SUVNormalization), user);
+  if (!in.SUV.Valid)
+  {
+    if (this->ConvertPETToSUV)
+    {
+      vtkErrorMacro(<< "cannot compute SUV: " << in.SUV.Error);
+      return false;
+    }
+    vtkWarningMacro(<< "no SUV factor: " << in.SUV.Error);
+    return true;
+  }
+  if (!in.SUV.Warning.empty())
+  {
+    vtkWarningMacro(<< "SUV: " << in.SUV.Warning);
+  }
+  this->SUVFactor = in.SUV.Factor;
+  return true;
+}
+
+int vtkPETCTDICOMReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  // Headers are read again after any change to the reader (Modified() forces a re-read).
+  if (this->GetMTime() > in.ScanMTime)
+  {
+    in.ScanMTime = this->GetMTime();
+    in.Slices.clear();
+    in.Modality.clear();
+    if (!this->Scan())
+    {
+      in.Slices.clear();
+    }
+  }
+  if (!in.ScanError.empty())
+  {
+    vtkErrorMacro(<< in.ScanError);
+    return 0;
+  }
+  if (!this->ComputeSUV())
+  {
+    return 0;
+  }
+
+  const dualvis::dicom::SeriesGeometry& g = in.Geometry;
+  int extent[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1 };
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::SPACING(), g.Spacing, 3);
+  info->Set(vtkDataObject::ORIGIN(), g.Origin, 3);
+  info->Set(vtkDataObject::DIRECTION(), g.Direction, 9);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+  return 1;
+}
+
+int vtkPETCTDICOMReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  vtkImageData* image = vtkImageData::GetData(outputVector->GetInformationObject(0));
+  image->Initialize();
+  if (in.Slices.empty())
+  {
+    vtkErrorMacro(<< (in.ScanError.empty() ? std::string("nothing to read") : in.ScanError));
+    return 0;
+  }
+  const dualvis::dicom::SeriesGeometry& g = in.Geometry;
+  image->SetExtent(0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1);
+  image->SetOrigin(g.Origin);
+  image->SetSpacing(g.Spacing);
+  image->SetDirectionMatrix(g.Direction);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  vtkFloatArray* scalars = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+
+  const bool pet = in.Modality == "PT";
+  const bool suv = pet && this->ConvertPETToSUV && in.SUV.Valid;
+  std::string units;
+  if (in.Modality == "CT")
+  {
+    scalars->SetName("HU");
+    units = "HU";
+  }
+  else if (pet)
+  {
+    scalars->SetName(suv ? "SUV" : "Activity");
+    units = suv ? in.SUV.Units : in.Slices.front().PET.Units;
+  }
+  else
+  {
+    scalars->SetName(in.Modality.empty() ? "Scalars" : in.Modality.c_str());
+  }
+
+  const vtkIdType sliceSize = static_cast<vtkIdType>(g.Dimensions[0]) * g.Dimensions[1];
+  float* out = scalars->GetPointer(0);
+  const std::size_t count = g.Order.size();
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    if (this->GetAbortExecute())
+    {
+      image->Initialize();
+      return 0;
+    }
+    const SliceHeader& h = in.Slices[g.Order[k]];
+    const std::string error = dualvis::dicom::ReadSlicePixels(h, out + k * sliceSize);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      image->Initialize();
+      return 0;
+    }
+    this->UpdateProgress(0.2 + 0.8 * static_cast<double>(k + 1) / static_cast<double>(count));
+  }
+  if (suv)
+  {
+    const float factor = static_cast<float>(in.SUV.Factor);
+    float* end = out + sliceSize * static_cast<vtkIdType>(count);
+    std::transform(out, end, out, [factor](float v) { return v * factor; });
+  }
+
+  const SliceHeader& first = in.Slices[g.Order.front()];
+  vtkFieldData* fd = image->GetFieldData();
+  AddString(fd, "Modality", in.Modality);
+  AddString(fd, "SeriesInstanceUID", first.SeriesInstanceUID);
+  AddString(fd, "StudyInstanceUID", first.StudyInstanceUID);
+  AddString(fd, "FrameOfReferenceUID", first.FrameOfReferenceUID);
+  AddString(fd, "SeriesDescription", first.SeriesDescription);
+  AddString(fd, "TransferSyntaxUID", first.TransferSyntaxUID);
+  AddString(fd, "Units", units);
+  AddString(fd, "PatientFrame", "LPS");
+  AddDouble(fd, "SliceGapMin", g.GapMin);
+  AddDouble(fd, "SliceGapMax", g.GapMax);
+  AddDouble(fd, "SliceGapMean", g.GapMean);
+  AddDouble(fd, "SlicePositionMaxDeviation", g.MaxPositionDeviation);
+  vtkNew<vtkDoubleArray> positions;
+  positions->SetName("SlicePositions");
+  for (double p : g.Positions)
+  {
+    positions->InsertNextValue(p);
+  }
+  fd->AddArray(positions);
+  if (pet)
+  {
+    AddDouble(fd, "SUVFactor", in.SUV.Valid ? in.SUV.Factor : NaN);
+    AddString(fd, "SUVNormalization",
+      dualvis::SUVNormalizationName(
+        static_cast<dualvis::SUVNormalization>(this->SUVNormalization)));
+    AddDouble(fd, "SUVDecayTime", in.SUV.DecayTime);
+    AddDouble(fd, "SUVDecayedDose", in.SUV.DecayedDose);
+    AddString(fd, "SUVScanTimeSource", in.SUV.ScanTimeSource);
+    AddString(fd, "PETUnits", first.PET.Units);
+  }
+  return 1;
+}
+
+void vtkPETCTDICOMReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DirectoryName: " << Str(this->DirectoryName) << "\n";
+  os << indent << "FileName: " << Str(this->FileName) << "\n";
+  os << indent << "FileNames: " << (this->FileNames ? this->FileNames->GetNumberOfValues() : 0)
+     << " files\n";
+  os << indent << "SeriesInstanceUID: " << Str(this->SeriesInstanceUID) << "\n";
+  os << indent << "SliceSpacingTolerance: " << this->SliceSpacingTolerance << "\n";
+  os << indent << "ConvertPETToSUV: " << (this->ConvertPETToSUV ? "On" : "Off") << "\n";
+  os << indent << "SUVNormalization: "
+     << dualvis::SUVNormalizationName(
+          static_cast<dualvis::SUVNormalization>(this->SUVNormalization))
+     << "\n";
+  os << indent << "PatientWeight: " << this->PatientWeight << "\n";
+  os << indent << "PatientSize: " << this->PatientSize << "\n";
+  os << indent << "PatientSex: " << Str(this->PatientSex) << "\n";
+  os << indent << "RadionuclideTotalDose: " << this->RadionuclideTotalDose << "\n";
+  os << indent << "RadionuclideHalfLife: " << this->RadionuclideHalfLife << "\n";
+  os << indent << "InjectionDateTime: " << Str(this->InjectionDateTime) << "\n";
+  os << indent << "ScanDateTime: " << Str(this->ScanDateTime) << "\n";
+  os << indent << "SUVFactor: " << this->SUVFactor << "\n";
+}

@@ -1,0 +1,214 @@
+/**
+ * @class   vtkPETCTDICOMReader
+ * @brief   reads one CT or PET DICOM series into float vtkImageData in patient coordinates:
+ *          CT in Hounsfield units, PET in SUV
+ *
+ * Built on GDCM's core library (any transfer syntax it decodes: uncompressed, RLE, JPEG,
+ * JPEG-LS, JPEG 2000). What it reads:
+ *
+ * - Files: an explicit list (SetFileNames), or one file (SetFileName: the series that file
+ *   belongs to, from every file in its folder), or a folder (SetDirectoryName, or a folder
+ *   given to SetFileName). Subfolders are not searched. Files that are not DICOM images are
+ *   skipped with a warning that names them.
+ * - Series: a folder may hold several series. SeriesInstanceUID picks one; without it (and
+ *   without a file to pick by) the series with the most slices is read, with a warning that
+ *   lists all of them; a tie for the most slices is an error.
+ * - Geometry: slices are sorted by their position along the slice normal (the cross product
+ *   of ImageOrientationPatient's row and column directions, dotted with
+ *   ImagePositionPatient), not by file name or InstanceNumber. The output lies in DICOM's
+ *   patient frame (LPS, mm): origin = the first sorted slice's ImagePositionPatient, the
+ *   direction matrix's columns = row direction, column direction, normal; in-plane spacing
+ *   from PixelSpacing, slice spacing from the positions (the mean gap, never SliceThickness).
+ *   A PET and a CT of the same FrameOfReferenceUID therefore line up in world space.
+ * - Refused, with a message: slices off the normal (gantry tilt or shear), two slices at one
+ *   position (dynamic or multi-phase series), a gap over 1.5 x the median gap (missing
+ *   slices), differing sizes or orientations, multi-frame files, colour images.
+ * - Damaged files: every file is walked element by element before GDCM parses it (Debian's
+ *   GDCM is built with assertions and aborts the process on a truncated stream), and the
+ *   pixel module and the first compressed fragment (RLE header, JPEG / JPEG-LS / JPEG 2000
+ *   frame header) are checked against the header. A file that starts like DICOM ("DICM" at
+ *   byte 128) but is truncated or damaged is an error that names it; a file without that
+ *   preamble is skipped as not DICOM (with a warning).
+ * - Uneven gaps (more than SliceSpacingTolerance x the mean apart) are read on the mean gap,
+ *   with a warning; the field data says by how much (SliceGapMin, SliceGapMax,
+ *   SlicePositionMaxDeviation, and every slice's position in SlicePositions).
+ * - Values: each slice's own RescaleSlope and RescaleIntercept (PET slopes change from slice
+ *   to slice), as float. CT: "HU". PET (Modality PT): "SUV" (ConvertPETToSUV, default) or the
+ *   rescaled activity ("Activity", in the file's Units). Other modalities: the rescaled values.
+ * - SUV: see dualvisSUV.h (body weight by default; lean body mass or body surface area;
+ *   decay correction START or ADMIN; Units BQML, Philips CNTS, GML). A missing tag is an
+ *   error that names it, unless the value is set on the reader (PatientWeight, ...). The
+ *   factor is in the field data ("SUVFactor") and from GetSUVFactor().
+ *
+ * Field data of the output: Modality, SeriesInstanceUID, StudyInstanceUID,
+ * FrameOfReferenceUID, SeriesDescription, TransferSyntaxUID, Units, SliceGapMin, SliceGapMax,
+ * SliceGapMean, SlicePositionMaxDeviation, SlicePositions, and for PET SUVFactor,
+ * SUVNormalization, SUVDecayTime (s), SUVDecayedDose (Bq), SUVScanTimeSource.
+ *
+ * Progress events while headers are scanned and while slices are read.
+ *
+ * @sa vtkResamplePETToCTGrid vtkCTBedRemoval vtkPatientFrameImageReader
+ */
+#ifndef vtkPETCTDICOMReader_h
+#define vtkPETCTDICOMReader_h
+
+#include "DualVisibilityIOModule.h"
+#include "vtkImageAlgorithm.h"
+
+#include <memory>
+
+class vtkStringArray;
+
+class DUALVISIBILITYIO_EXPORT vtkPETCTDICOMReader : public vtkImageAlgorithm
+{
+public:
+  static vtkPETCTDICOMReader* New();
+  vtkTypeMacro(vtkPETCTDICOMReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of SUVNormalization.
+  enum SUVNormalizations
+  {
+    BODY_WEIGHT = 0,
+    LEAN_BODY_MASS_JANMAHASATIAN = 1,
+    LEAN_BODY_MASS_JAMES = 2,
+    BODY_SURFACE_AREA = 3
+  };
+
+  ///@{
+  /**
+   * Where the files are. FileNames (a list, default none) wins over FileName (one file of
+   * the series, or a folder; default none), which wins over DirectoryName (a folder;
+   * default none).
+   */
+  vtkSetStringMacro(DirectoryName);
+  vtkGetStringMacro(DirectoryName);
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  virtual void SetFileNames(vtkStringArray* names);
+  vtkGetObjectMacro(FileNames, vtkStringArray);
+  void AddFileName(const char* name);
+  void RemoveAllFileNames();
+  ///@}
+
+  ///@{
+  /**
+   * The series to read where the files hold several. Default "" (the series of FileName
+   * when it is a file, else the one with the most slices).
+   */
+  vtkSetStringMacro(SeriesInstanceUID);
+  vtkGetStringMacro(SeriesInstanceUID);
+  ///@}
+
+  ///@{
+  /**
+   * Gaps between slice positions that differ by more than this fraction of the mean gap
+   * give a warning. Default 0.01.
+   */
+  vtkSetClampMacro(SliceSpacingTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SliceSpacingTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * PET: output SUV (default on) or the rescaled activity. Off, the SUV factor is still
+   * computed where the tags allow and reported in the field data.
+   */
+  vtkSetMacro(ConvertPETToSUV, bool);
+  vtkGetMacro(ConvertPETToSUV, bool);
+  vtkBooleanMacro(ConvertPETToSUV, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Which SUV: BODY_WEIGHT (default), LEAN_BODY_MASS_JANMAHASATIAN (SUL, as PERCIST),
+   * LEAN_BODY_MASS_JAMES, BODY_SURFACE_AREA (Du Bois; cm2/ml).
+   */
+  vtkSetClampMacro(SUVNormalization, int, BODY_WEIGHT, BODY_SURFACE_AREA);
+  vtkGetMacro(SUVNormalization, int);
+  void SetSUVNormalizationToBodyWeight() { this->SetSUVNormalization(BODY_WEIGHT); }
+  void SetSUVNormalizationToLeanBodyMass()
+  {
+    this->SetSUVNormalization(LEAN_BODY_MASS_JANMAHASATIAN);
+  }
+  void SetSUVNormalizationToBodySurfaceArea() { this->SetSUVNormalization(BODY_SURFACE_AREA); }
+  ///@}
+
+  ///@{
+  /**
+   * Values that replace the PET tags of the same name where the file lacks them or has them
+   * wrong. Defaults 0 or "" (use the file): PatientWeight (kg), PatientSize (m), PatientSex
+   * ("M" or "F"), RadionuclideTotalDose (Bq), RadionuclideHalfLife (s), InjectionDateTime and
+   * ScanDateTime (DICOM DT "YYYYMMDDHHMMSS" or TM "HHMMSS" on the series date).
+   */
+  vtkSetMacro(PatientWeight, double);
+  vtkGetMacro(PatientWeight, double);
+  vtkSetMacro(PatientSize, double);
+  vtkGetMacro(PatientSize, double);
+  vtkSetStringMacro(PatientSex);
+  vtkGetStringMacro(PatientSex);
+  vtkSetMacro(RadionuclideTotalDose, double);
+  vtkGetMacro(RadionuclideTotalDose, double);
+  vtkSetMacro(RadionuclideHalfLife, double);
+  vtkGetMacro(RadionuclideHalfLife, double);
+  vtkSetStringMacro(InjectionDateTime);
+  vtkGetStringMacro(InjectionDateTime);
+  vtkSetStringMacro(ScanDateTime);
+  vtkGetStringMacro(ScanDateTime);
+  ///@}
+
+  ///@{
+  /**
+   * After an update (or UpdateInformation): what was read. GetSUVFactor is NaN where no SUV
+   * factor could be computed (not a PET, or tags missing with ConvertPETToSUV off).
+   */
+  const char* GetModality();
+  double GetSUVFactor() { return this->SUVFactor; }
+  int GetNumberOfSlices();
+  /// Every series found: "UID (Modality, N slices, description)", most slices first.
+  vtkStringArray* GetAvailableSeries() { return this->AvailableSeries; }
+  ///@}
+
+  /**
+   * 1 if @a path is a DICOM image this reader can read, or a folder that holds one.
+   */
+  int CanReadFile(const char* path);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPETCTDICOMReader();
+  ~vtkPETCTDICOMReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* DirectoryName = nullptr;
+  char* FileName = nullptr;
+  vtkStringArray* FileNames = nullptr;
+  char* SeriesInstanceUID = nullptr;
+  double SliceSpacingTolerance = 0.01;
+  bool ConvertPETToSUV = true;
+  int SUVNormalization = BODY_WEIGHT;
+  double PatientWeight = 0.0;
+  double PatientSize = 0.0;
+  char* PatientSex = nullptr;
+  double RadionuclideTotalDose = 0.0;
+  double RadionuclideHalfLife = 0.0;
+  char* InjectionDateTime = nullptr;
+  char* ScanDateTime = nullptr;
+  double SUVFactor;
+  vtkStringArray* AvailableSeries;
+
+private:
+  vtkPETCTDICOMReader(const vtkPETCTDICOMReader&) = delete;
+  void operator=(const vtkPETCTDICOMReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+
+  bool Scan();
+  bool ComputeSUV();
+};
+
+#endif

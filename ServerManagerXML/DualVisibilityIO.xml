@@ -1,0 +1,266 @@
+<ServerManagerConfiguration>
+  <!-- The DICOM reader's properties, shared by the two ways File > Open reaches it. -->
+  <ProxyGroup name="internal_sources">
+    <SourceProxy name="PETCTDICOMReaderBase" class="vtkPETCTDICOMReader">
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>
+          One file of the series (the series it belongs to is read from every file in its
+          folder) or a folder (the series with the most slices, or SeriesInstanceUID).
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SeriesInstanceUID" command="SetSeriesInstanceUID"
+                            number_of_elements="1" default_values="">
+        <Documentation>
+          The series to read where the folder holds several (the warning on opening lists
+          them). Empty: the chosen file's series, or the one with the most slices.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ConvertPETToSUV" command="SetConvertPETToSUV"
+                         number_of_elements="1" default_values="1" label="Convert PET To SUV">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          PET: output SUV (the factor used is in the field data, "SUVFactor", shown in the
+          Information panel) or the rescaled activity in the file's units.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SUVNormalization" command="SetSUVNormalization"
+                         number_of_elements="1" default_values="0" label="SUV Normalization">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Body weight" />
+          <Entry value="1" text="Lean body mass (Janmahasatian)" />
+          <Entry value="2" text="Lean body mass (James)" />
+          <Entry value="3" text="Body surface area (Du Bois)" />
+        </EnumerationDomain>
+        <Documentation>
+          Which SUV: body weight (g/ml, default), lean body mass (g/ml; Janmahasatian as in
+          PERCIST, or James), body surface area (cm2/ml).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PatientWeight" command="SetPatientWeight"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>Patient weight in kg; 0: PatientWeight (0010,1030) from the file.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PatientSize" command="SetPatientSize"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>Patient height in m; 0: PatientSize (0010,1020) from the file.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="PatientSex" command="SetPatientSex" number_of_elements="1"
+                            default_values="" panel_visibility="advanced">
+        <Documentation>M or F; empty: PatientSex (0010,0040) from the file.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="RadionuclideTotalDose" command="SetRadionuclideTotalDose"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>Injected dose in Bq; 0: RadionuclideTotalDose (0018,1074).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadionuclideHalfLife" command="SetRadionuclideHalfLife"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>Half-life in s; 0: RadionuclideHalfLife (0018,1075).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="InjectionDateTime" command="SetInjectionDateTime"
+                            number_of_elements="1" default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          Injection time, YYYYMMDDHHMMSS or HHMMSS (on the series date); empty:
+          RadiopharmaceuticalStartDateTime or StartTime from the file.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ScanDateTime" command="SetScanDateTime"
+                            number_of_elements="1" default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          Time the images are decay corrected to (DecayCorrection START), YYYYMMDDHHMMSS or
+          HHMMSS; empty: SeriesDate/Time, or the earliest AcquisitionDate/Time.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SliceSpacingTolerance" command="SetSliceSpacingTolerance"
+                            number_of_elements="1" default_values="0.01"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Gaps between slice positions that differ by more than this fraction of the mean gap
+          give a warning (the volume uses the mean gap either way).
+        </Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <!-- File > Open, one file of a series: the series that file belongs to. -->
+    <SourceProxy name="PETCTDICOMSeriesReader" class="vtkPETCTDICOMReader"
+                 label="PET-CT DICOM Series Reader"
+                 base_proxygroup="internal_sources" base_proxyname="PETCTDICOMReaderBase">
+      <Documentation short_help="Reads a CT (HU) or PET (SUV) DICOM series">
+        Reads the CT or PET series the chosen file belongs to, from every file in its folder:
+        slices sorted along the slice normal, each slice's rescale slope and intercept, the
+        volume in DICOM patient coordinates (LPS, mm) so that a PET and a CT of one study line
+        up. CT in Hounsfield units ("HU"), PET in SUV ("SUV"; the factor is in the field data).
+        Tilted, incomplete and multi-frame series are refused with a message.
+      </Documentation>
+      <Hints>
+        <ReaderFactory extensions="dcm DCM ima IMA"
+                       file_description="PET-CT DICOM series (the chosen file's series)" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- File > Open, a folder: the series it holds. -->
+    <SourceProxy name="PETCTDICOMFolderReader" class="vtkPETCTDICOMReader"
+                 label="PET-CT DICOM Folder Reader"
+                 base_proxygroup="internal_sources" base_proxyname="PETCTDICOMReaderBase">
+      <Documentation short_help="Reads the CT or PET DICOM series in a folder">
+        Reads the series in a folder (the one with the most slices, or SeriesInstanceUID):
+        as the PET-CT DICOM Series Reader, given the folder instead of a file.
+      </Documentation>
+      <Hints>
+        <ReaderFactory filename_patterns="*" is_directory="1"
+                       file_description="PET-CT DICOM series folder" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- NIfTI and MetaImage placed in DICOM's patient frame. -->
+    <SourceProxy name="PatientFrameImageReader" class="vtkPatientFrameImageReader"
+                 label="Patient Frame Image Reader">
+      <Documentation short_help="Reads NIfTI or MetaImage into the DICOM patient frame (LPS)">
+        Reads a NIfTI (qform or sform, RAS) or MetaImage (Offset, TransformMatrix, LPS)
+        volume and places it in DICOM's patient frame (LPS, mm): NIfTI's x and y are negated.
+        A NIfTI written from DICOM with the scanner frame kept (qform_code 1) then lines up
+        with the DICOM series of the same study.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The NIfTI (.nii, .nii.gz, .hdr) or MetaImage (.mha, .mhd) file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MatrixSource" command="SetMatrixSource" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic (qform, else sform)" />
+          <Entry value="1" text="qform" />
+          <Entry value="2" text="sform" />
+        </EnumerationDomain>
+        <Documentation>NIfTI: the matrix that places the voxels.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory filename_patterns="*.nii *.nii.gz *.hdr *.mha *.mhd"
+                       file_description="NIfTI / MetaImage in the DICOM patient frame (LPS)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="ResamplePETToCTGrid" class="vtkResamplePETToCTGrid"
+                 label="Resample PET To CT Grid">
+      <Documentation short_help="Resamples a PET onto a CT's grid in world coordinates">
+        The PET (Input) sampled trilinearly at the CT's grid points (CTGrid), in world
+        coordinates, direction matrices included; 0 (OutsideValue) outside the PET. The PET's
+        field data (SUVFactor ...) is kept.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>The PET (any image: its first component is resampled).</Documentation>
+      </InputProperty>
+      <InputProperty name="CTGrid" command="SetInputConnection" port_index="1"
+                     label="CT Grid">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>The CT whose grid the output takes.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="OutsideValue" command="SetOutsideValue"
+                            number_of_elements="1" default_values="0">
+        <Documentation>The value of points outside the PET.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="DualVisibility" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="CTBedRemoval" class="vtkCTBedRemoval" label="CT Bed Removal">
+      <Documentation short_help="Removes the table, linen and air from a CT">
+        Keeps the body: threshold (Otsu's, or fixed), optional subtraction of a bed template
+        (a CT of the empty table), optional opening, the largest connected component, holes
+        filled slice by slice. Output 0: the cleaned CT (-1000 HU outside the body); output 1:
+        the body mask. Field data: BodyThresholdHU and voxel counts.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>The CT in Hounsfield units.</Documentation>
+      </InputProperty>
+      <InputProperty name="BedTemplate" command="SetInputConnection" port_index="1"
+                     null_on_empty="1" label="Bed Template">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional: a CT of the empty table in the same frame; what is above the threshold in
+          it is removed.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ThresholdMode" command="SetThresholdMode" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Otsu (adaptive)" />
+          <Entry value="1" text="Fixed" />
+        </EnumerationDomain>
+        <Documentation>
+          Otsu: Otsu's threshold of the HU histogram (-1024 to 400), kept within -800 to -250
+          HU; Fixed: BodyThreshold.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BodyThreshold" command="SetBodyThreshold"
+                            number_of_elements="1" default_values="-500">
+        <Documentation>The body threshold (HU) when ThresholdMode is Fixed.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OpeningRadius" command="SetOpeningRadius"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>
+          Half-size (mm) of the opening that detaches thin structures touching the body; 0:
+          none.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FillHoles" command="SetFillHoles" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Fill what the body encloses, slice by slice (lungs, bowel gas).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BackgroundValue" command="SetBackgroundValue"
+                            number_of_elements="1" default_values="-1000">
+        <Documentation>The cleaned CT's value outside the body (HU).</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Cleaned CT" index="0" />
+      <OutputPort name="Body Mask" index="1" />
+      <Hints>
+        <ShowInMenu category="DualVisibility" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,41 @@
+# Tests of DualVisibility::IO: GoogleTest (IO.*) and pvpython (pvpython.io_*).
+include("${PROJECT_SOURCE_DIR}/Filters/IO/dualvisFindGDCM.cmake")
+
+add_executable(DualVisibilityIOTests
+  TestSUV.cxx
+  TestPETCTDICOMReader.cxx
+  TestSTS001.cxx
+  TestResamplePETToCTGrid.cxx
+  TestCTBedRemoval.cxx
+  TestPatientFrameImageReader.cxx
+  dualvisTestDICOM.cxx)
+target_link_libraries(DualVisibilityIOTests PRIVATE
+  DualVisibilityTestHelpers DualVisibility::IO DualVisibility::Filters gdcmMSFF
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
+  VTK::IOImage GTest::gtest_main)
+target_compile_definitions(DualVisibilityIOTests PRIVATE
+  "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
+target_compile_options(DualVisibilityIOTests PRIVATE ${DUALVISIBILITY_WARNINGS})
+gtest_discover_tests(DualVisibilityIOTests
+  DISCOVERY_MODE PRE_TEST
+  TEST_PREFIX "IO.")
+
+# pvpython: the readers and filters as ParaView proxies, and the example script.
+find_program(PVPYTHON_EXECUTABLE pvpython)
+if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_PLUGIN)
+  set(io_env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
+    "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>"
+    "DUALVISIBILITY_DATA_DIR=${DUALVISIBILITY_DATA_DIR}")
+  add_test(NAME "pvpython.io_proxies"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_io_proxies.py")
+  add_test(NAME "pvpython.io_open_dicom_study"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${PROJECT_SOURCE_DIR}/examples/Python/open_dicom_study.py"
+            "${DUALVISIBILITY_DATA_DIR}/STS_001")
+  # Exit code 125: the real data is absent, the test is skipped (and says so).
+  set_tests_properties("pvpython.io_proxies" "pvpython.io_open_dicom_study" PROPERTIES
+    ENVIRONMENT "${io_env}"
+    SKIP_RETURN_CODE 125)
+endif ()

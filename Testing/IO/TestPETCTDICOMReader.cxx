@@ -1,0 +1,653 @@
+// vtkPETCTDICOMReader on DICOM files the tests write with GDCM, for what the real data lacks:
+// shuffled slice order, per-slice slopes, an oblique orientation, mixed series, missing tags,
+// CNTS units, DecayCorrection ADMIN, tilt, missing and uneven slices, compressed transfer
+// syntaxes, and bad input (empty folder, non-DICOM file, truncated file).
+#include "dualvisTestDICOM.h"
+#include "dualvisTestScenes.h"
+#include "vtkPETCTDICOMReader.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+using dualvis::test::MessageRecorder;
+using dualvis::test::PETSlice;
+using dualvis::test::ScratchFolder;
+using dualvis::test::SliceSpec;
+using dualvis::test::WriteSlice;
+
+namespace
+{
+namespace fs = std::filesystem;
+
+// Slice k of a small CT: stored value 100 k + 10 j + i, positions z = 10 + 2.5 k.
+SliceSpec CTSlice(int k)
+{
+  SliceSpec s;
+  s.Position[0] = -5.0;
+  s.Position[1] = 20.0;
+  s.Position[2] = 10.0 + 2.5 * k;
+  s.Intercept = -1024.0;
+  s.InstanceNumber = k + 1;
+  s.Pixels.resize(static_cast<std::size_t>(s.Columns * s.Rows));
+  for (int j = 0; j < s.Rows; ++j)
+  {
+    for (int i = 0; i < s.Columns; ++i)
+    {
+      s.Pixels[static_cast<std::size_t>(i + s.Columns * j)] =
+        static_cast<int16_t>(100 * k + 10 * j + i);
+    }
+  }
+  return s;
+}
+
+void Write(const std::string& folder, const std::string& name, const SliceSpec& s)
+{
+  const std::string error = WriteSlice((fs::path(folder) / name).string(), s);
+  ASSERT_TRUE(error.empty()) << error;
+}
+
+std::string FieldString(vtkImageData* image, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string("(absent)");
+}
+
+double FieldDouble(vtkImageData* image, const char* name)
+{
+  vtkDataArray* a = image->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : NAN;
+}
+
+float Value(vtkImageData* image, int i, int j, int k)
+{
+  return static_cast<float>(image->GetScalarComponentAsDouble(i, j, k, 0));
+}
+
+// A reader on @a folder with a recorder on it.
+struct Read
+{
+  vtkNew<vtkPETCTDICOMReader> Reader;
+  vtkNew<MessageRecorder> Messages;
+  vtkImageData* Image = nullptr;
+
+  explicit Read(const std::string& folder, void (*configure)(vtkPETCTDICOMReader*) = nullptr)
+  {
+    this->Messages->Observe(this->Reader);
+    this->Reader->SetDirectoryName(folder.c_str());
+    if (configure)
+    {
+      configure(this->Reader);
+    }
+    this->Reader->Update();
+    this->Image = this->Reader->GetOutput();
+  }
+};
+
+// The PET decay factor of PETSlice(): 370 MBq at 09:00:00, series at 10:00:00, T = 6586.2 s.
+const double PETDecayedDose = 370.0e6 * std::pow(2.0, -3600.0 / 6586.2);
+} // namespace
+
+TEST(DICOMReader, SortsSlicesByPositionNotByNameOrInstanceNumber)
+{
+  const std::string folder = ScratchFolder("shuffled");
+  // File names and InstanceNumbers in an order unrelated to the positions.
+  const int order[5] = { 3, 0, 4, 1, 2 };
+  for (int f = 0; f < 5; ++f)
+  {
+    SliceSpec s = CTSlice(order[f]);
+    s.InstanceNumber = 5 - f;
+    Write(folder, "IM" + std::to_string(f), s);
+  }
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  int dims[3];
+  read.Image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 6); // Columns
+  EXPECT_EQ(dims[1], 4); // Rows
+  EXPECT_EQ(dims[2], 5);
+  const double* spacing = read.Image->GetSpacing();
+  EXPECT_DOUBLE_EQ(spacing[0], 2.0);  // between columns: PixelSpacing[1]
+  EXPECT_DOUBLE_EQ(spacing[1], 1.5);  // between rows: PixelSpacing[0]
+  EXPECT_NEAR(spacing[2], 2.5, 1e-9); // from the positions
+  const double* origin = read.Image->GetOrigin();
+  EXPECT_DOUBLE_EQ(origin[0], -5.0);
+  EXPECT_DOUBLE_EQ(origin[1], 20.0);
+  EXPECT_DOUBLE_EQ(origin[2], 10.0); // the lowest position along the normal
+  for (int k = 0; k < 5; ++k)
+  {
+    EXPECT_EQ(Value(read.Image, 0, 0, k), 100.0f * k - 1024.0f) << "slice " << k;
+    EXPECT_EQ(Value(read.Image, 5, 3, k), 100.0f * k + 35.0f - 1024.0f) << "slice " << k;
+  }
+  EXPECT_STREQ(read.Image->GetPointData()->GetScalars()->GetName(), "HU");
+  EXPECT_EQ(read.Image->GetPointData()->GetScalars()->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(FieldString(read.Image, "Modality"), "CT");
+  EXPECT_EQ(FieldString(read.Image, "Units"), "HU");
+  EXPECT_EQ(FieldString(read.Image, "FrameOfReferenceUID"), "1.2.826.0.1.3680043.10.1341.1.9");
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMin"), 2.5, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMax"), 2.5, 1e-9);
+  EXPECT_TRUE(std::isnan(read.Reader->GetSUVFactor()));
+  EXPECT_EQ(read.Reader->GetNumberOfSlices(), 5);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, AppliesEachSlicesOwnSlopeAndIntercept)
+{
+  const std::string folder = ScratchFolder("slopes");
+  for (int k = 0; k < 4; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Position[2] = -100.0 + 4.0 * k;
+    s.Slope = 0.5 + 0.25 * k;
+    s.Intercept = 2.0 * k;
+    s.InstanceNumber = k + 1;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), static_cast<int16_t>(1000 + k));
+    s.Pixels[7] = 30000;
+    Write(folder, "pet" + std::to_string(k) + ".dcm", s);
+  }
+  // Activity: slope_k * stored + intercept_k.
+  Read raw(folder, [](vtkPETCTDICOMReader* r) { r->ConvertPETToSUVOff(); });
+  ASSERT_TRUE(raw.Messages->Errors.empty()) << raw.Messages->Summary();
+  EXPECT_STREQ(raw.Image->GetPointData()->GetScalars()->GetName(), "Activity");
+  EXPECT_EQ(FieldString(raw.Image, "Units"), "BQML");
+  for (int k = 0; k < 4; ++k)
+  {
+    const double slope = 0.5 + 0.25 * k, intercept = 2.0 * k;
+    EXPECT_FLOAT_EQ(Value(raw.Image, 0, 0, k), static_cast<float>(slope * (1000 + k) + intercept));
+    EXPECT_FLOAT_EQ(Value(raw.Image, 1, 1, k), static_cast<float>(slope * 30000 + intercept));
+  }
+  // SUV: the same times the body-weight factor, 70 kg / decayed dose.
+  const double factor = 70000.0 / PETDecayedDose;
+  EXPECT_NEAR(raw.Reader->GetSUVFactor(), factor, 1e-12 * factor) << "computed even when off";
+  Read suv(folder);
+  ASSERT_TRUE(suv.Messages->Errors.empty()) << suv.Messages->Summary();
+  EXPECT_STREQ(suv.Image->GetPointData()->GetScalars()->GetName(), "SUV");
+  EXPECT_EQ(FieldString(suv.Image, "Units"), "g/ml");
+  EXPECT_EQ(FieldString(suv.Image, "SUVNormalization"), "BodyWeight");
+  EXPECT_NEAR(FieldDouble(suv.Image, "SUVFactor"), factor, 1e-12 * factor);
+  EXPECT_DOUBLE_EQ(FieldDouble(suv.Image, "SUVDecayTime"), 3600.0);
+  for (int k = 0; k < 4; ++k)
+  {
+    const double slope = 0.5 + 0.25 * k, intercept = 2.0 * k;
+    EXPECT_NEAR(Value(suv.Image, 1, 1, k), factor * (slope * 30000 + intercept), 1e-6)
+      << "slice " << k;
+  }
+  // Lean body mass (Janmahasatian): 70 kg, 1.75 m, male.
+  Read lbm(folder, [](vtkPETCTDICOMReader* r) { r->SetSUVNormalizationToLeanBodyMass(); });
+  const double bmi = 70.0 / (1.75 * 1.75);
+  const double lbmFactor = 1000.0 * 9270.0 * 70.0 / (6680.0 + 216.0 * bmi) / PETDecayedDose;
+  EXPECT_NEAR(lbm.Reader->GetSUVFactor(), lbmFactor, 1e-12 * lbmFactor);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, ObliqueOrientationPlacesVoxelsInPatientCoordinates)
+{
+  const std::string folder = ScratchFolder("oblique");
+  // Row direction r, column direction c (orthonormal), normal n = r x c.
+  const double a = 30.0 * 3.14159265358979323846 / 180.0;
+  const double r[3] = { std::cos(a), std::sin(a), 0.0 };
+  const double c[3] = { 0.0, 0.0, -1.0 };
+  const double n[3] = { r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2],
+    r[0] * c[1] - r[1] * c[0] };
+  const double base[3] = { 12.0, -7.0, 40.0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    SliceSpec s = CTSlice(k);
+    std::copy(r, r + 3, s.Orientation);
+    std::copy(c, c + 3, s.Orientation + 3);
+    for (int x = 0; x < 3; ++x)
+    {
+      s.Position[x] = base[x] + 3.0 * k * n[x];
+    }
+    Write(folder, "s" + std::to_string(2 - k), s);
+  }
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  vtkMatrix3x3* d = read.Image->GetDirectionMatrix();
+  for (int x = 0; x < 3; ++x)
+  {
+    EXPECT_NEAR(d->GetElement(x, 0), r[x], 1e-6);
+    EXPECT_NEAR(d->GetElement(x, 1), c[x], 1e-6);
+    EXPECT_NEAR(d->GetElement(x, 2), n[x], 1e-6);
+  }
+  // Voxel (i, j, k) is at IPP_k + i * dx * r + j * dy * c, dx = 2 (columns), dy = 1.5 (rows).
+  const int i = 4, j = 2, k = 2;
+  double world[3];
+  read.Image->TransformIndexToPhysicalPoint(i, j, k, world);
+  for (int x = 0; x < 3; ++x)
+  {
+    EXPECT_NEAR(world[x], base[x] + 3.0 * k * n[x] + i * 2.0 * r[x] + j * 1.5 * c[x], 1e-4);
+  }
+  EXPECT_EQ(Value(read.Image, i, j, k), 100.0f * k + 10.0f * j + i - 1024.0f);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, MixedSeriesInOneFolder)
+{
+  const std::string folder = ScratchFolder("mixed");
+  for (int k = 0; k < 5; ++k)
+  {
+    Write(folder, "ct" + std::to_string(k), CTSlice(k));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Position[2] = 4.0 * k;
+    s.InstanceNumber = k + 1;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), 500);
+    Write(folder, "pt" + std::to_string(k), s);
+  }
+  const std::string petUID = PETSlice().SeriesInstanceUID;
+
+  // Default: the series with the most slices, and a warning that lists the others.
+  {
+    Read read(folder);
+    ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetDimensions()[2], 5);
+    EXPECT_STREQ(read.Reader->GetModality(), "CT");
+    EXPECT_TRUE(read.Messages->HasWarning("holds 2 series")) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasWarning(petUID)) << read.Messages->Summary();
+    ASSERT_EQ(read.Reader->GetAvailableSeries()->GetNumberOfValues(), 2);
+    EXPECT_NE(
+      read.Reader->GetAvailableSeries()->GetValue(1).find("PT, 3 slices"), std::string::npos);
+  }
+  // By UID.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    reader->SetDirectoryName(folder.c_str());
+    reader->SetSeriesInstanceUID(petUID.c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetDimensions()[2], 3);
+    EXPECT_STREQ(reader->GetModality(), "PT");
+  }
+  // By one of its files.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    reader->SetFileName((fs::path(folder) / "pt1").string().c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetDimensions()[2], 3);
+    EXPECT_STREQ(reader->GetModality(), "PT");
+  }
+  // A UID that is not there: an error that lists those that are.
+  {
+    Read read(folder, [](vtkPETCTDICOMReader* r) { r->SetSeriesInstanceUID("1.2.3.4"); });
+    EXPECT_TRUE(read.Messages->HasError("'1.2.3.4' is not among the series"))
+      << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError(petUID)) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // Two series of the same size: no guess.
+  for (int k = 3; k < 5; ++k)
+  {
+    fs::remove(fs::path(folder) / ("ct" + std::to_string(k)));
+  }
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("two of them with the most slices"))
+      << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, MissingSUVTagIsNamedUnlessTheUserSuppliesIt)
+{
+  const std::string folder = ScratchFolder("noweight");
+  for (int k = 0; k < 2; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Tags[{ 0x0010, 0x1030 }] = ""; // no PatientWeight
+    s.Position[2] = 4.0 * k;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), 100);
+    Write(folder, "p" + std::to_string(k), s);
+  }
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("PatientWeight (0010,1030)")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+    EXPECT_TRUE(std::isnan(read.Reader->GetSUVFactor()));
+  }
+  {
+    Read read(folder, [](vtkPETCTDICOMReader* r) { r->SetPatientWeight(82.5); });
+    ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    const double factor = 82500.0 / PETDecayedDose;
+    EXPECT_NEAR(read.Reader->GetSUVFactor(), factor, 1e-12 * factor);
+    EXPECT_NEAR(Value(read.Image, 0, 0, 1), 100.0 * factor, 1e-6);
+  }
+  {
+    // Without SUV the activity is read, and the missing factor is said.
+    Read read(folder, [](vtkPETCTDICOMReader* r) { r->ConvertPETToSUVOff(); });
+    EXPECT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasWarning("PatientWeight (0010,1030)")) << read.Messages->Summary();
+    EXPECT_FLOAT_EQ(Value(read.Image, 0, 0, 1), 100.0f);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, CountsUsePhilipsScaleFactorOrAreRefused)
+{
+  const std::string folder = ScratchFolder("cnts");
+  const auto write = [&](const std::string& suvScale)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      SliceSpec s = PETSlice();
+      s.Tags[{ 0x0054, 0x1001 }] = "CNTS";
+      s.Tags[{ 0x0008, 0x0070 }] = "Philips Medical Systems";
+      s.PhilipsSUVScaleFactor = suvScale;
+      s.Position[2] = 4.0 * k;
+      s.Slope = 2.0;
+      s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), 1500);
+      Write(folder, "c" + std::to_string(k), s);
+    }
+  };
+  write("0.000471");
+  {
+    Read read(folder);
+    ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    EXPECT_DOUBLE_EQ(read.Reader->GetSUVFactor(), 0.000471);
+    EXPECT_NEAR(Value(read.Image, 2, 2, 0), 0.000471 * 2.0 * 1500, 1e-6);
+    EXPECT_EQ(FieldString(read.Image, "PETUnits"), "CNTS");
+  }
+  write("");
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("(7053,1000)")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, DecayCorrectionAdminUsesTheInjectedDose)
+{
+  const std::string folder = ScratchFolder("admin");
+  for (int k = 0; k < 2; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Tags[{ 0x0054, 0x1102 }] = "ADMIN";
+    s.Position[2] = 4.0 * k;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), 100);
+    Write(folder, "a" + std::to_string(k), s);
+  }
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  EXPECT_DOUBLE_EQ(read.Reader->GetSUVFactor(), 70000.0 / 370.0e6); // no decay factor
+  EXPECT_DOUBLE_EQ(FieldDouble(read.Image, "SUVDecayTime"), 0.0);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, RefusesTiltMissingSlicesAndDuplicates)
+{
+  // Gantry tilt: each slice shifted 1 mm in y as z advances.
+  {
+    const std::string folder = ScratchFolder("tilt");
+    for (int k = 0; k < 4; ++k)
+    {
+      SliceSpec s = CTSlice(k);
+      s.Position[1] += 1.0 * k;
+      s.Tags[{ 0x0018, 0x1120 }] = "15";
+      Write(folder, "t" + std::to_string(k), s);
+    }
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("not along the slice normal")) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("GantryDetectorTilt (0018,1120) = '15'"))
+      << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+    fs::remove_all(folder);
+  }
+  // A missing slice: positions 10, 12.5, 15, (17.5 missing), 20, 22.5.
+  {
+    const std::string folder = ScratchFolder("missing");
+    for (int k : { 0, 1, 2, 4, 5 })
+    {
+      Write(folder, "m" + std::to_string(k), CTSlice(k));
+    }
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("missing slices")) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("about 1 slice(s) missing")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+    fs::remove_all(folder);
+  }
+  // Two slices at one position (a second time frame).
+  {
+    const std::string folder = ScratchFolder("duplicate");
+    for (int k = 0; k < 3; ++k)
+    {
+      Write(folder, "d" + std::to_string(k), CTSlice(k));
+    }
+    SliceSpec again = CTSlice(1);
+    again.InstanceNumber = 9;
+    Write(folder, "d9", again);
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("at the same position")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+    fs::remove_all(folder);
+  }
+}
+
+TEST(DICOMReader, UnevenSpacingIsReadOnTheMeanGapAndReported)
+{
+  const std::string folder = ScratchFolder("uneven");
+  const double z[5] = { 0.0, 2.0, 4.2, 6.1, 8.0 }; // gaps 2.0, 2.2, 1.9, 1.9
+  for (int k = 0; k < 5; ++k)
+  {
+    SliceSpec s = CTSlice(k);
+    s.Position[2] = z[k];
+    Write(folder, "u" + std::to_string(k), s);
+  }
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  EXPECT_TRUE(read.Messages->HasWarning("uneven slice spacing")) << read.Messages->Summary();
+  EXPECT_NEAR(read.Image->GetSpacing()[2], 2.0, 1e-9); // (8 - 0) / 4
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMin"), 1.9, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMax"), 2.2, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SlicePositionMaxDeviation"), 0.2, 1e-9); // 4.2 vs 4.0
+  auto* positions =
+    vtkDoubleArray::SafeDownCast(read.Image->GetFieldData()->GetArray("SlicePositions"));
+  ASSERT_NE(positions, nullptr);
+  ASSERT_EQ(positions->GetNumberOfValues(), 5);
+  EXPECT_NEAR(positions->GetValue(2), 4.2, 1e-9);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReader, CompressedTransferSyntaxesDecodeToTheSameValues)
+{
+  struct Syntax
+  {
+    const char* Name;
+    const char* UID;
+  };
+  const Syntax syntaxes[] = { { "rle", "1.2.840.10008.1.2.5" },
+    { "jpeg-lossless", "1.2.840.10008.1.2.4.70" }, { "jpegls", "1.2.840.10008.1.2.4.80" } };
+  for (const Syntax& syntax : syntaxes)
+  {
+    const std::string folder = ScratchFolder(std::string("compressed_") + syntax.Name);
+    for (int k = 0; k < 3; ++k)
+    {
+      SliceSpec s = CTSlice(k);
+      s.Compression = syntax.Name;
+      Write(folder, "z" + std::to_string(k), s);
+    }
+    Read read(folder);
+    ASSERT_TRUE(read.Messages->Errors.empty()) << syntax.Name << ": " << read.Messages->Summary();
+    EXPECT_EQ(FieldString(read.Image, "TransferSyntaxUID"), syntax.UID);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(Value(read.Image, 3, 2, k), 100.0f * k + 23.0f - 1024.0f) << syntax.Name;
+    }
+    fs::remove_all(folder);
+  }
+}
+
+TEST(DICOMReader, ReportsProgress)
+{
+  const std::string folder = ScratchFolder("progress");
+  for (int k = 0; k < 4; ++k)
+  {
+    Write(folder, "p" + std::to_string(k), CTSlice(k));
+  }
+  vtkNew<vtkPETCTDICOMReader> reader;
+  reader->SetDirectoryName(folder.c_str());
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&progress);
+  observer->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData)
+    { static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData)); });
+  reader->AddObserver(vtkCommand::ProgressEvent, observer);
+  reader->Update();
+  // The executive says 0 and 1 around the reading; in between, headers, then one per slice.
+  std::vector<double> steps;
+  std::copy_if(progress.begin(), progress.end(), std::back_inserter(steps),
+    [](double p) { return p > 0.0 && p < 1.0; });
+  EXPECT_GE(steps.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(steps.begin(), steps.end()));
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  fs::remove_all(folder);
+}
+
+TEST(DICOMReaderBadInput, ClearErrorsNoCrash)
+{
+  // No input at all.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    reader->Update();
+    EXPECT_TRUE(messages->HasError("no input")) << messages->Summary();
+  }
+  // A folder that does not exist.
+  {
+    Read read("/nonexistent/dualvis/folder");
+    EXPECT_TRUE(read.Messages->HasError("does not exist")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // An empty folder.
+  const std::string empty = ScratchFolder("empty");
+  {
+    Read read(empty);
+    EXPECT_TRUE(read.Messages->HasError("holds no files")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // A folder with a file that is not DICOM.
+  const std::string text = (fs::path(empty) / "notes.txt").string();
+  std::ofstream(text) << "This is not a DICOM file, just some notes about the study.\n";
+  {
+    Read read(empty);
+    EXPECT_TRUE(read.Messages->HasError("no DICOM image files")) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("notes.txt")) << read.Messages->Summary();
+  }
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    reader->SetFileName(text.c_str());
+    reader->Update();
+    EXPECT_TRUE(messages->HasError("is not a DICOM image")) << messages->Summary();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(reader->CanReadFile(text.c_str()), 0);
+  }
+  // Beside good slices, a non-DICOM file is skipped with a warning.
+  for (int k = 0; k < 5; ++k)
+  {
+    Write(empty, "s" + std::to_string(k), CTSlice(k));
+  }
+  {
+    Read read(empty);
+    EXPECT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasWarning("notes.txt")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetDimensions()[2], 5);
+    EXPECT_EQ(read.Reader->CanReadFile(empty.c_str()), 1);
+  }
+  // A truncated slice: its header reads, its pixels do not.
+  const fs::path cut = fs::path(empty) / "s2";
+  fs::resize_file(cut, fs::file_size(cut) - 20);
+  {
+    Read read(empty);
+    EXPECT_TRUE(read.Messages->HasError("s2")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // Truncated in its header: a DICOM file that cannot be read is an error, not skipped.
+  fs::resize_file(cut, 200);
+  {
+    Read read(empty);
+    EXPECT_TRUE(read.Messages->HasError("s2")) << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("damaged")) << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(empty);
+}
+
+TEST(DICOMReaderBadInput, DamagedFilesGiveAnErrorNotAnAbort)
+{
+  // Debian's GDCM asserts (aborts the process) on truncated streams and nonsense pixel
+  // modules; the reader checks files before GDCM sees them.
+  const std::string folder = ScratchFolder("damaged");
+  for (int k = 0; k < 3; ++k)
+  {
+    SliceSpec s = CTSlice(k);
+    s.Compression = "rle";
+    Write(folder, "r" + std::to_string(k), s);
+  }
+  const fs::path victim = fs::path(folder) / "r1";
+  std::vector<char> bytes(fs::file_size(victim));
+  std::ifstream(victim, std::ios::binary)
+    .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const auto rewrite = [&](const std::vector<char>& data)
+  {
+    std::ofstream(victim, std::ios::binary | std::ios::trunc)
+      .write(data.data(), static_cast<std::streamsize>(data.size()));
+  };
+  // Cut inside the encapsulated pixel data, and cut between two elements of the header.
+  for (const std::size_t size : { bytes.size() - 30, std::size_t(400), std::size_t(140) })
+  {
+    rewrite(std::vector<char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(size)));
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("r1")) << size << ": " << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("truncated")) << size << ": " << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // BitsAllocated (0028,0100) = 13: its value follows the tag and an explicit VR "US" 2.
+  const char tag[] = { 0x28, 0x00, 0x00, 0x01, 'U', 'S', 0x02, 0x00 };
+  const auto at = std::search(bytes.begin(), bytes.end(), tag, tag + sizeof(tag));
+  ASSERT_NE(at, bytes.end()) << "the test file is explicit VR little endian";
+  std::vector<char> damaged = bytes;
+  damaged[static_cast<std::size_t>(at - bytes.begin()) + sizeof(tag)] = 13;
+  rewrite(damaged);
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("BitsAllocated (0028,0100) is 13"))
+      << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  // An RLE header that names the wrong number of segments.
+  const char rle[] = { 0x02, 0x00, 0x00, 0x00, 0x40, 0x00, 0x00, 0x00 };
+  const auto header = std::search(bytes.begin(), bytes.end(), rle, rle + sizeof(rle));
+  ASSERT_NE(header, bytes.end());
+  damaged = bytes;
+  damaged[static_cast<std::size_t>(header - bytes.begin())] = 0x58;
+  rewrite(damaged);
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("RLE header names 88 segments"))
+      << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(folder);
+}
