@@ -10,7 +10,8 @@ set(sources
 set(nowrap_headers
   Core/dualvis/VisibilityMath.h
   dualvisHistogramTable.h
-  dualvisParallel.h)
+  dualvisParallel.h
+  dualvisPipeline.h)
 
 vtk_module_add_module(DualVisibility::Filters
   CLASSES         ${classes}

@@ -3,6 +3,7 @@
 #include "dualvis/VisibilityMath.h"
 #include "dualvisHistogramTable.h"
 #include "dualvisParallel.h"
+#include "dualvisPipeline.h"
 
 #include <vtkArrayDispatch.h>
 #include <vtkCamera.h>
@@ -608,19 +609,7 @@ int vtkDualVisibilityHistogramFilter::ProcessRequest(
 {
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
-    // Rays need whole volumes.
-    for (int port = 0; port < MaximumNumberOfVolumes; ++port)
-    {
-      for (int c = 0; c < inputVector[port]->GetNumberOfInformationObjects(); ++c)
-      {
-        vtkInformation* in = inputVector[port]->GetInformationObject(c);
-        if (in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-        {
-          in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-            in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-        }
-      }
-    }
+    dualvis::RequestWholeExtents(inputVector, MaximumNumberOfVolumes); // rays reach anywhere
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))

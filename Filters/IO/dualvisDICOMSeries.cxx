@@ -63,20 +63,6 @@ private:
   std::ostringstream Stream;
 };
 
-std::string Trim(const std::string& s)
-{
-  std::size_t b = 0, e = s.size();
-  while (b < e && (std::isspace(static_cast<unsigned char>(s[b])) || s[b] == '\0'))
-  {
-    ++b;
-  }
-  while (e > b && (std::isspace(static_cast<unsigned char>(s[e - 1])) || s[e - 1] == '\0'))
-  {
-    --e;
-  }
-  return s.substr(b, e - b);
-}
-
 // Text of a data element of @a ds ("" if absent or empty); binary VRs go through the
 // dictionary (StringFilter), so implicit-VR files work too.
 std::string Text(const gdcm::StringFilter& filter, const gdcm::DataSet& ds, const gdcm::Tag& tag)
@@ -90,7 +76,7 @@ std::string Text(const gdcm::StringFilter& filter, const gdcm::DataSet& ds, cons
   {
     return std::string();
   }
-  return Trim(filter.ToString(de));
+  return TrimDICOMValue(filter.ToString(de));
 }
 
 // Backslash-separated numbers; false unless exactly @a n parse.
@@ -139,7 +125,7 @@ void ReadPhilipsScaleFactors(
         return std::string();
       }
       const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
-      return bv ? Trim(std::string(bv->GetPointer(), bv->GetLength())) : std::string();
+      return bv ? TrimDICOMValue(std::string(bv->GetPointer(), bv->GetLength())) : std::string();
     };
     pet.PhilipsSUVScaleFactor = value(0x00);
     pet.PhilipsActivityConcentrationScaleFactor = value(0x09);
@@ -257,7 +243,7 @@ public:
         {
           return this->Truncated();
         }
-        syntax = Trim(value);
+        syntax = TrimDICOMValue(value);
       }
       else if (!this->Skip(length))
       {

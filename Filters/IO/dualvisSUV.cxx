@@ -13,20 +13,6 @@ namespace
 {
 constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string Trim(const std::string& s)
-{
-  std::size_t b = 0, e = s.size();
-  while (b < e && (std::isspace(static_cast<unsigned char>(s[b])) || s[b] == '\0'))
-  {
-    ++b;
-  }
-  while (e > b && (std::isspace(static_cast<unsigned char>(s[e - 1])) || s[e - 1] == '\0'))
-  {
-    --e;
-  }
-  return s.substr(b, e - b);
-}
-
 std::string Upper(std::string s)
 {
   for (char& c : s)
@@ -58,7 +44,7 @@ long long DaysFromCivil(long long y, unsigned m, unsigned d)
 double DateSeconds(const std::string& value)
 {
   std::string s;
-  for (char c : Trim(value))
+  for (char c : TrimDICOMValue(value))
   {
     if (c != '.') // ACR-NEMA's YYYY.MM.DD
     {
@@ -87,7 +73,7 @@ double DateSeconds(const std::string& value)
 double TimeSeconds(const std::string& value)
 {
   std::string s;
-  for (char c : Trim(value))
+  for (char c : TrimDICOMValue(value))
   {
     if (c != ':') // the old HH:MM:SS form
     {
@@ -121,7 +107,7 @@ double TimeSeconds(const std::string& value)
 // on @a date.
 double UserTimeSeconds(const std::string& value, const std::string& date)
 {
-  const std::string s = Trim(value);
+  const std::string s = TrimDICOMValue(value);
   const std::size_t dot = s.find('.');
   const std::string head = s.substr(0, dot);
   if (head.find(':') == std::string::npos && head.size() >= 8 && AllDigits(head))
@@ -133,7 +119,7 @@ double UserTimeSeconds(const std::string& value, const std::string& date)
 
 std::string Quoted(const std::string& s)
 {
-  return "'" + Trim(s) + "'";
+  return "'" + TrimDICOMValue(s) + "'";
 }
 
 bool HasValue(const std::string& items, const std::string& wanted)
@@ -142,7 +128,7 @@ bool HasValue(const std::string& items, const std::string& wanted)
   std::string item;
   while (std::getline(stream, item, '\\'))
   {
-    if (Trim(item) == wanted)
+    if (TrimDICOMValue(item) == wanted)
     {
       return true;
     }
@@ -169,14 +155,14 @@ const char* SUVNormalizationName(SUVNormalization type)
 
 double ParseDecimalString(const std::string& value)
 {
-  const std::string s = Trim(value);
+  const std::string s = TrimDICOMValue(value);
   if (s.empty())
   {
     return NaN;
   }
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || Trim(end) != "" || !std::isfinite(v))
+  if (end == s.c_str() || TrimDICOMValue(end) != "" || !std::isfinite(v))
   {
     return NaN;
   }
@@ -192,7 +178,7 @@ double DICOMDateTimeToSeconds(const std::string& date, const std::string& time)
 
 double DICOMDateTimeToSeconds(const std::string& dateTime)
 {
-  std::string s = Trim(dateTime);
+  std::string s = TrimDICOMValue(dateTime);
   // A UTC offset (&ZZXX) follows the time; dates and times never hold '+' or '-'.
   const std::size_t offset = s.find_first_of("+-");
   if (offset != std::string::npos)
@@ -246,7 +232,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
   };
   r.Units = type == SUVNormalization::BodySurfaceArea ? "cm2/ml" : "g/ml";
 
-  const std::string units = Upper(Trim(tags.Units));
+  const std::string units = Upper(TrimDICOMValue(tags.Units));
   if (units.empty())
   {
     return fail("Units (0054,1001) is missing: the pixel values' units are unknown");
@@ -257,7 +243,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
     user.PatientWeight > 0.0 ? user.PatientWeight : ParseDecimalString(tags.PatientWeight);
   double height = user.PatientSize > 0.0 ? user.PatientSize : ParseDecimalString(tags.PatientSize);
   const std::string sexText =
-    Upper(Trim(user.PatientSex.empty() ? tags.PatientSex : user.PatientSex));
+    Upper(TrimDICOMValue(user.PatientSex.empty() ? tags.PatientSex : user.PatientSex));
   const auto normalizingMass = [&](double& mass) -> bool
   {
     if (!(weight > 0.0))
@@ -382,7 +368,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
       Quoted(tags.RadionuclideTotalDose) + "): set the injected dose (Bq) on the reader");
   }
 
-  const std::string corrected = Trim(tags.CorrectedImage);
+  const std::string corrected = TrimDICOMValue(tags.CorrectedImage);
   if (corrected.empty())
   {
     return fail("CorrectedImage (0028,0051) is missing: cannot tell whether the images are "
@@ -400,7 +386,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
       "quantitative. ";
   }
 
-  const std::string decay = Upper(Trim(tags.DecayCorrection));
+  const std::string decay = Upper(TrimDICOMValue(tags.DecayCorrection));
   if (decay == "ADMIN")
   {
     r.DecayTime = 0.0;
@@ -419,16 +405,17 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
     // t0: the series start (SeriesDate/Time) unless the series time is missing or after the
     // earliest acquisition (a derived series), then the earliest acquisition.
     const std::string seriesDate =
-      Trim(tags.SeriesDate).empty() ? tags.AcquisitionDate : tags.SeriesDate;
-    const double series =
-      Trim(tags.SeriesTime).empty() ? NaN : DICOMDateTimeToSeconds(seriesDate, tags.SeriesTime);
+      TrimDICOMValue(tags.SeriesDate).empty() ? tags.AcquisitionDate : tags.SeriesDate;
+    const double series = TrimDICOMValue(tags.SeriesTime).empty()
+      ? NaN
+      : DICOMDateTimeToSeconds(seriesDate, tags.SeriesTime);
     const std::string acqDate =
-      Trim(tags.AcquisitionDate).empty() ? tags.SeriesDate : tags.AcquisitionDate;
-    const double acquisition = Trim(tags.AcquisitionTime).empty()
+      TrimDICOMValue(tags.AcquisitionDate).empty() ? tags.SeriesDate : tags.AcquisitionDate;
+    const double acquisition = TrimDICOMValue(tags.AcquisitionTime).empty()
       ? NaN
       : DICOMDateTimeToSeconds(acqDate, tags.AcquisitionTime);
     double scan = NaN;
-    if (!Trim(user.ScanDateTime).empty())
+    if (!TrimDICOMValue(user.ScanDateTime).empty())
     {
       scan = UserTimeSeconds(user.ScanDateTime, seriesDate);
       r.ScanTimeSource = "user";
@@ -458,7 +445,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
     }
 
     double injection = NaN;
-    if (!Trim(user.InjectionDateTime).empty())
+    if (!TrimDICOMValue(user.InjectionDateTime).empty())
     {
       injection = UserTimeSeconds(user.InjectionDateTime, seriesDate);
       if (std::isnan(injection))
@@ -467,7 +454,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
           " is not a DICOM DT (YYYYMMDDHHMMSS) or TM (HHMMSS) value");
       }
     }
-    else if (!Trim(tags.RadiopharmaceuticalStartDateTime).empty())
+    else if (!TrimDICOMValue(tags.RadiopharmaceuticalStartDateTime).empty())
     {
       injection = DICOMDateTimeToSeconds(tags.RadiopharmaceuticalStartDateTime);
       if (std::isnan(injection))
@@ -476,7 +463,7 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
           Quoted(tags.RadiopharmaceuticalStartDateTime) + " does not parse as a DICOM DT value");
       }
     }
-    else if (!Trim(tags.RadiopharmaceuticalStartTime).empty())
+    else if (!TrimDICOMValue(tags.RadiopharmaceuticalStartTime).empty())
     {
       // A time without a date: the injection is taken to be on the series' day.
       injection = DICOMDateTimeToSeconds(seriesDate, tags.RadiopharmaceuticalStartTime);
@@ -513,6 +500,20 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
   r.Valid = true;
   r.Factor = mass * toBqml / r.DecayedDose;
   return r;
+}
+
+std::string TrimDICOMValue(const std::string& s)
+{
+  std::size_t b = 0, e = s.size();
+  while (b < e && (std::isspace(static_cast<unsigned char>(s[b])) || s[b] == '\0'))
+  {
+    ++b;
+  }
+  while (e > b && (std::isspace(static_cast<unsigned char>(s[e - 1])) || s[e - 1] == '\0'))
+  {
+    --e;
+  }
+  return s.substr(b, e - b);
 }
 
 } // namespace dualvis

@@ -107,6 +107,9 @@ DUALVISIBILITYIO_EXPORT double DICOMDateTimeToSeconds(const std::string& dateTim
 /// A DS string as a number; NaN when empty or not a number.
 DUALVISIBILITYIO_EXPORT double ParseDecimalString(const std::string& value);
 
+/// A DICOM text value without the spaces and NULs it is padded with.
+DUALVISIBILITYIO_EXPORT std::string TrimDICOMValue(const std::string& value);
+
 } // namespace dualvis
 
 #endif

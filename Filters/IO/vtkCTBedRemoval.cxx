@@ -2,6 +2,7 @@
 
 #include "dualvisImageSampling.h"
 #include "dualvisParallel.h"
+#include "dualvisPipeline.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -328,16 +329,7 @@ int vtkCTBedRemoval::RequestInformation(
 int vtkCTBedRemoval::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* info = inputVector[port]->GetInformationObject(0);
-    if (info)
-    {
-      int extent[6];
-      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
-    }
-  }
+  dualvis::RequestWholeExtents(inputVector, 2);
   return 1;
 }
 

@@ -2,6 +2,7 @@
 
 #include "dualvisImageSampling.h"
 #include "dualvisParallel.h"
+#include "dualvisPipeline.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkDataArray.h>
@@ -100,16 +101,7 @@ int vtkResamplePETToCTGrid::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Both inputs whole: the PET because any of it may land on the grid, the CT for its grid.
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* info = inputVector[port]->GetInformationObject(0);
-    if (info)
-    {
-      int extent[6];
-      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
-    }
-  }
+  dualvis::RequestWholeExtents(inputVector, 2);
   return 1;
 }
 
