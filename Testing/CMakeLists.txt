@@ -64,9 +64,17 @@ gtest_discover_tests(DualVisibilityRenderingTests
   DISCOVERY_MODE PRE_TEST
   TEST_PREFIX "Rendering.")
 # The same mapper in a context without OpenGL 4.3 / SSBOs (Mesa's overrides hide them).
-add_test(NAME Rendering.VolumeMapper.NoShaderStorageBuffers
-  COMMAND DualVisibilityRenderingTests
-          --gtest_filter=VolumeMapper.WithoutShaderStorageBuffersItRendersAndSaysSo)
+add_executable(DualVisibilityNoSSBOTest
+  Cxx/dualvisGPUScene.cxx
+  Cxx/TestNoShaderStorageBuffers.cxx)
+target_link_libraries(DualVisibilityNoSSBOTest PRIVATE
+  DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
+  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 GTest::gtest_main)
+target_compile_options(DualVisibilityNoSSBOTest PRIVATE ${DUALVISIBILITY_WARNINGS})
+vtk_module_autoinit(TARGETS DualVisibilityNoSSBOTest MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+add_test(NAME Rendering.VolumeMapper.NoShaderStorageBuffers COMMAND DualVisibilityNoSSBOTest)
 set_tests_properties(Rendering.VolumeMapper.NoShaderStorageBuffers PROPERTIES
   ENVIRONMENT "DUALVISIBILITY_EXPECT_NO_SSBO=1;MESA_GL_VERSION_OVERRIDE=4.2;MESA_EXTENSION_OVERRIDE=-GL_ARB_shader_storage_buffer_object"
   FAIL_REGULAR_EXPRESSION "SKIPPED")

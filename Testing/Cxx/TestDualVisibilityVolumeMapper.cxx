@@ -554,26 +554,6 @@ TEST(VolumeMapper, DepthPeelingWithTranslucentGeometryIsMarkedInvalid)
   EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << scene.Mapper->GetInvalidReason();
 }
 
-TEST(VolumeMapper, WithoutShaderStorageBuffersItRendersAndSaysSo)
-{
-  // Run by the ctest "Rendering.VolumeMapper.NoShaderStorageBuffers", which hides OpenGL 4.3
-  // and GL_ARB_shader_storage_buffer_object from Mesa (MESA_GL_VERSION_OVERRIDE,
-  // MESA_EXTENSION_OVERRIDE).
-  if (!std::getenv("DUALVISIBILITY_EXPECT_NO_SSBO"))
-  {
-    GTEST_SKIP() << "needs a context without SSBOs: see the ctest NoShaderStorageBuffers";
-  }
-  Phantom phantom;
-  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
-  FrontView(scene.Camera);
-  vtkNew<MessageRecorder> messages;
-  messages->Observe(scene.Mapper);
-  scene.Render();
-  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
-  EXPECT_TRUE(messages->HasWarning("OpenGL 4.3")) << messages->Summary();
-  EXPECT_GT(scene.WindowAlphaSum(), 100.0) << "the volumes are still drawn";
-}
-
 TEST(VolumeMapper, FirstRenderOfAPipelineDrawsAndCounts)
 {
   // vtkMultiVolume caches bounds computed before the mapper updates its inputs; on the first
