@@ -2,7 +2,8 @@
 Dual Visibility Volume representation and its PET, a ROI box, and a line chart of the
 Visibility Histograms beside it) and saves it as a state file; `paraview --state` opens it
 with the plugin on PV_PLUGIN_PATH; a screenshot of the whole X screen (ImageMagick's import)
-is taken once the window is up, then the GUI is closed. The screenshot must show a rendering
+is taken once the window is up, then the GUI is closed. The charts come from
+dualvisibility.pv.show_histogram_charts: CT in HU and PET in SUV. The screenshot must show a rendering
 and a chart, not an empty window."""
 import os
 import shutil
@@ -29,17 +30,12 @@ pv.set_roi_box(display, centre=(-100, -25, 160), size=(140, 140, 160))
 columns = pv.histograms(display, view)
 t.check(sum(columns["PET visibility"]) > 0, "no PET visibility in the ROI box")
 
-histograms = pv.histogram_source(display)
-layout.SplitHorizontal(0, 0.55)
-chart = simple.CreateView("XYChartView")
-simple.AssignViewToLayout(view=chart, layout=layout, hint=2)
-chart_display = simple.Show(histograms, chart)
-chart_display.UseIndexForXAxis = 0
-chart_display.XArrayName = "PET value"
-chart_display.SeriesVisibility = ["PET visibility fraction"]
-chart.ChartTitle = "PET visibility in the ROI box"
-chart.BottomAxisTitle = "PET (SUV)"
-chart.LeftAxisTitle = "visibility fraction"
+layout.SplitHorizontal(0, 0.5)
+charts = pv.show_histogram_charts(display, layout)
+t.check(len(charts) == 2, "two charts")
+t.check(charts[1].BottomAxisTitle == "PET (SUV)", "PET chart axis: %s" % charts[1].BottomAxisTitle)
+t.check(pv.histogram_source(display).GetDataInformation().GetNumberOfRows() == 256,
+        "the chart source has no rows")
 state = os.path.join(t.OUTPUT, "gui_check.pvsm")
 simple.SaveState(state)
 

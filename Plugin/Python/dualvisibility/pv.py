@@ -156,6 +156,27 @@ def histogram_source(display):
     return simple.VisibilityHistograms(Input=ct)
 
 
+def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET", "SUV"))):
+    """Line charts of the visibility fraction of each modality against its bin value, titled
+    and labelled in data units, fed by the live "Visibility Histograms" source. Returns the
+    chart views (placed in `layout` when given)."""
+    source = histogram_source(display)
+    charts = []
+    for modality, units in modalities:
+        chart = simple.CreateView("XYChartView")
+        if layout is not None:
+            simple.AssignViewToLayout(view=chart, layout=layout)
+        series = simple.Show(source, chart)
+        series.UseIndexForXAxis = 0
+        series.XArrayName = modality + " value"
+        series.SeriesVisibility = [modality + " visibility fraction"]
+        chart.ChartTitle = "%s visibility" % modality
+        chart.BottomAxisTitle = "%s (%s)" % (modality, units)
+        chart.LeftAxisTitle = "visibility fraction"
+        charts.append(chart)
+    return charts
+
+
 def histogram_table(display, view=None):
     """Renders the view, then fetches the histogram vtkTable to this process."""
     simple.Render(view or simple.GetActiveView())
