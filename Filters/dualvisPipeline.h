@@ -2,7 +2,10 @@
 #ifndef dualvisPipeline_h
 #define dualvisPipeline_h
 
+#include <vtkDataObject.h>
 #include <vtkInformation.h>
+#include <vtkInformationDoubleVectorKey.h>
+#include <vtkInformationIntegerVectorKey.h>
 #include <vtkInformationVector.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
@@ -23,6 +26,21 @@ inline void RequestWholeExtents(vtkInformationVector** inputVector, int ports)
         info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
           info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
       }
+    }
+  }
+}
+
+/// Gives an output the grid of an input image: whole extent, spacing, origin, direction.
+inline void CopyGridInformation(vtkInformation* from, vtkInformation* to)
+{
+  to->CopyEntry(from, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  for (vtkInformationKey* key : { static_cast<vtkInformationKey*>(vtkDataObject::SPACING()),
+         static_cast<vtkInformationKey*>(vtkDataObject::ORIGIN()),
+         static_cast<vtkInformationKey*>(vtkDataObject::DIRECTION()) })
+  {
+    if (from->Has(key))
+    {
+      to->CopyEntry(from, key);
     }
   }
 }

@@ -306,21 +306,7 @@ int vtkCTBedRemoval::RequestInformation(
   for (int port = 0; port < 2; ++port)
   {
     vtkInformation* out = outputVector->GetInformationObject(port);
-    int extent[6];
-    ct->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-    out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-    if (ct->Has(vtkDataObject::SPACING()))
-    {
-      out->CopyEntry(ct, vtkDataObject::SPACING());
-    }
-    if (ct->Has(vtkDataObject::ORIGIN()))
-    {
-      out->CopyEntry(ct, vtkDataObject::ORIGIN());
-    }
-    if (ct->Has(vtkDataObject::DIRECTION()))
-    {
-      out->CopyEntry(ct, vtkDataObject::DIRECTION());
-    }
+    dualvis::CopyGridInformation(ct, out);
     vtkDataObject::SetPointDataActiveScalarInfo(out, port == 0 ? VTK_FLOAT : VTK_UNSIGNED_CHAR, 1);
   }
   return 1;

@@ -78,21 +78,7 @@ int vtkResamplePETToCTGrid::RequestInformation(
     vtkErrorMacro(<< "no CT on input port 1: the output grid is the CT's");
     return 0;
   }
-  int extent[6];
-  ct->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  if (ct->Has(vtkDataObject::SPACING()))
-  {
-    out->CopyEntry(ct, vtkDataObject::SPACING());
-  }
-  if (ct->Has(vtkDataObject::ORIGIN()))
-  {
-    out->CopyEntry(ct, vtkDataObject::ORIGIN());
-  }
-  if (ct->Has(vtkDataObject::DIRECTION()))
-  {
-    out->CopyEntry(ct, vtkDataObject::DIRECTION());
-  }
+  dualvis::CopyGridInformation(ct, out);
   vtkDataObject::SetPointDataActiveScalarInfo(out, VTK_FLOAT, 1);
   return 1;
 }
