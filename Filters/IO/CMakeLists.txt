@@ -7,17 +7,24 @@ set(classes
   vtkResamplePETToCTGrid)
 
 set(sources
-  dualvisDICOMSeries.cxx
+  dualvisDICOMFileWalker.cxx
+  dualvisDICOMSlice.cxx
+  dualvisDICOMStructureCheck.cxx
+  dualvisSeriesGeometry.cxx
   dualvisSUV.cxx)
 
 # Plain C++ (no VTK classes): installed, not wrapped for Python.
 set(nowrap_headers
   dualvisSUV.h)
 
-# GDCM and the sampling helpers stay inside the module.
+# GDCM and the sampling helpers stay inside the module. GDCM is used in dualvisDICOMSlice.cxx
+# only; the file walker, the structure check and the series geometry are plain C++.
 set(private_headers
-  dualvisDICOMSeries.h
-  dualvisImageSampling.h)
+  dualvisDICOMFileWalker.h
+  dualvisDICOMSlice.h
+  dualvisDICOMStructureCheck.h
+  dualvisImageSampling.h
+  dualvisSeriesGeometry.h)
 
 vtk_module_add_module(DualVisibility::IO
   CLASSES         ${classes}

@@ -135,6 +135,281 @@ bool HasValue(const std::string& items, const std::string& wanted)
   }
   return false;
 }
+
+// The patient as SUV sees them: the user's values where set, else the tags'.
+struct Patient
+{
+  double Weight = NaN; // kg
+  double Height = NaN; // m (or cm, where the file has it wrong)
+  std::string Sex;     // upper case
+};
+
+Patient PatientFrom(const PETTags& tags, const PETOverrides& user)
+{
+  Patient p;
+  p.Weight = user.PatientWeight > 0.0 ? user.PatientWeight : ParseDecimalString(tags.PatientWeight);
+  p.Height = user.PatientSize > 0.0 ? user.PatientSize : ParseDecimalString(tags.PatientSize);
+  p.Sex = Upper(TrimDICOMValue(user.PatientSex.empty() ? tags.PatientSex : user.PatientSex));
+  return p;
+}
+
+// Body-size normalisation: the mass (g, body weight or lean body mass) or the area (cm^2, body
+// surface area) in SUV's numerator. Returns "" or the error; @a warning gets what was assumed.
+std::string BodySizeNormalizer(const PETTags& tags, const PETOverrides& user, const Patient& p,
+  SUVNormalization type, double& normalizer, std::string& warning)
+{
+  if (!(p.Weight > 0.0))
+  {
+    return "PatientWeight (0010,1030) is missing or not positive (" + Quoted(tags.PatientWeight) +
+      "): set the patient's weight (kg) on the reader";
+  }
+  if (type == SUVNormalization::BodyWeight)
+  {
+    normalizer = 1000.0 * p.Weight;
+    return std::string();
+  }
+  double height = p.Height;
+  if (!(height > 0.0))
+  {
+    return std::string("PatientSize (0010,1020) is missing or not positive (") +
+      Quoted(tags.PatientSize) + "): " + SUVNormalizationName(type) +
+      " SUV needs the patient's height (m); set it on the reader";
+  }
+  if (height > 3.0 && height < 300.0 && user.PatientSize <= 0.0)
+  {
+    warning += "PatientSize " + Quoted(tags.PatientSize) +
+      " is not in metres as DICOM says; read it as centimetres. ";
+    height /= 100.0;
+  }
+  if (type == SUVNormalization::BodySurfaceArea)
+  {
+    normalizer = 1.0e4 * BodySurfaceArea(p.Weight, height); // cm^2
+    return std::string();
+  }
+  if (p.Sex != "M" && p.Sex != "F")
+  {
+    return "PatientSex (0010,0040) is " + (p.Sex.empty() ? std::string("missing") : Quoted(p.Sex)) +
+      ": lean body mass needs M or F; set it on the reader";
+  }
+  const double lbm = LeanBodyMass(p.Weight, height, p.Sex[0], type);
+  if (!(lbm > 0.0))
+  {
+    return std::string(SUVNormalizationName(type)) + " gives a lean body mass of " +
+      std::to_string(lbm) + " kg for weight " + std::to_string(p.Weight) + " kg and height " +
+      std::to_string(height) + " m; use another SUV normalisation";
+  }
+  normalizer = 1000.0 * lbm;
+  return std::string();
+}
+
+// Units and scale: what the rescaled pixel values are. Either activity, ToBqml turning them
+// into Bq/ml (BQML; Philips CNTS with the activity concentration scale factor), or body-weight
+// SUV already, times BodyWeightFactor (GML; Philips CNTS with the SUV scale factor, which
+// gives body-weight SUV only).
+struct PixelScale
+{
+  double ToBqml = 1.0;
+  bool IsBodyWeightSUV = false;
+  double BodyWeightFactor = 1.0;
+  std::string ScanTimeSource; // "Philips (7053,1000)" where that factor is used
+};
+
+std::string UnitsAndScale(const PETTags& tags, SUVNormalization type, PixelScale& scale)
+{
+  const std::string units = Upper(TrimDICOMValue(tags.Units));
+  if (units.empty())
+  {
+    return "Units (0054,1001) is missing: the pixel values' units are unknown";
+  }
+  if (units == "GML")
+  {
+    scale.IsBodyWeightSUV = true;
+    return std::string();
+  }
+  if (units == "BQML")
+  {
+    return std::string();
+  }
+  if (units != "CNTS")
+  {
+    return "Units (0054,1001) " + Quoted(units) +
+      " is not supported for SUV (BQML, CNTS with Philips scale factors, or GML)";
+  }
+  const double activityScale = ParseDecimalString(tags.PhilipsActivityConcentrationScaleFactor);
+  const double suvScale = ParseDecimalString(tags.PhilipsSUVScaleFactor);
+  if (activityScale > 0.0)
+  {
+    scale.ToBqml = activityScale;
+    return std::string();
+  }
+  if (suvScale > 0.0 && type == SUVNormalization::BodyWeight)
+  {
+    scale.IsBodyWeightSUV = true;
+    scale.BodyWeightFactor = suvScale;
+    scale.ScanTimeSource = "Philips (7053,1000)";
+    return std::string();
+  }
+  if (suvScale > 0.0)
+  {
+    return std::string("Units CNTS: only Philips' private SUV scale factor (7053,1000) is "
+                       "present, which gives body-weight SUV; ") +
+      SUVNormalizationName(type) +
+      " SUV needs the activity concentration scale factor (7053,1009), which is missing";
+  }
+  return "Units CNTS: Philips' private SUV scale factor (7053,1000) and activity "
+         "concentration scale factor (7053,1009) are missing, so counts cannot be "
+         "converted to activity; no other vendor's counts are supported";
+}
+
+// The images must be decay corrected (DECY); without attenuation correction (ATTN) SUV is
+// computed with a warning.
+std::string CheckCorrections(const PETTags& tags, std::string& warning)
+{
+  const std::string corrected = TrimDICOMValue(tags.CorrectedImage);
+  if (corrected.empty())
+  {
+    return "CorrectedImage (0028,0051) is missing: cannot tell whether the images are "
+           "decay corrected (DECY)";
+  }
+  if (!HasValue(corrected, "DECY"))
+  {
+    return "CorrectedImage (0028,0051) " + Quoted(corrected) +
+      " does not contain DECY: the images are not decay corrected";
+  }
+  if (!HasValue(corrected, "ATTN"))
+  {
+    warning += "CorrectedImage (0028,0051) " + Quoted(corrected) +
+      " does not contain ATTN: the images are not attenuation corrected, SUV is not "
+      "quantitative. ";
+  }
+  return std::string();
+}
+
+// t0 of DecayCorrection START, in seconds: the user's scan time, else the series start
+// (SeriesDate/Time) unless the series time is missing or after the earliest acquisition (a
+// derived series), then the earliest acquisition. @a source says which.
+std::string ScanTime(const PETTags& tags, const PETOverrides& user, const std::string& seriesDate,
+  double& scan, std::string& source)
+{
+  const double series = TrimDICOMValue(tags.SeriesTime).empty()
+    ? NaN
+    : DICOMDateTimeToSeconds(seriesDate, tags.SeriesTime);
+  const std::string acqDate =
+    TrimDICOMValue(tags.AcquisitionDate).empty() ? tags.SeriesDate : tags.AcquisitionDate;
+  const double acquisition = TrimDICOMValue(tags.AcquisitionTime).empty()
+    ? NaN
+    : DICOMDateTimeToSeconds(acqDate, tags.AcquisitionTime);
+  if (!TrimDICOMValue(user.ScanDateTime).empty())
+  {
+    scan = UserTimeSeconds(user.ScanDateTime, seriesDate);
+    source = "user";
+    if (std::isnan(scan))
+    {
+      return "the scan time set on the reader " + Quoted(user.ScanDateTime) +
+        " is not a DICOM DT (YYYYMMDDHHMMSS) or TM (HHMMSS) value";
+    }
+    return std::string();
+  }
+  if (!std::isnan(series) && (std::isnan(acquisition) || series <= acquisition))
+  {
+    scan = series;
+    source = "SeriesTime";
+    return std::string();
+  }
+  if (!std::isnan(acquisition))
+  {
+    scan = acquisition;
+    source = "AcquisitionTime";
+    return std::string();
+  }
+  return "SeriesTime (0008,0031) and AcquisitionTime (0008,0032) are missing or do not "
+         "parse (" +
+    Quoted(tags.SeriesTime) + ", " + Quoted(tags.AcquisitionTime) +
+    "): the time the images are decay corrected to is unknown; set the scan time on the "
+    "reader";
+}
+
+// The injection, in seconds: the user's, else RadiopharmaceuticalStartDateTime, else
+// RadiopharmaceuticalStartTime on the series' day.
+std::string InjectionTime(
+  const PETTags& tags, const PETOverrides& user, const std::string& seriesDate, double& injection)
+{
+  if (!TrimDICOMValue(user.InjectionDateTime).empty())
+  {
+    injection = UserTimeSeconds(user.InjectionDateTime, seriesDate);
+    return std::isnan(injection) ? "the injection time set on the reader " +
+        Quoted(user.InjectionDateTime) + " is not a DICOM DT (YYYYMMDDHHMMSS) or TM (HHMMSS) value"
+                                 : std::string();
+  }
+  if (!TrimDICOMValue(tags.RadiopharmaceuticalStartDateTime).empty())
+  {
+    injection = DICOMDateTimeToSeconds(tags.RadiopharmaceuticalStartDateTime);
+    return std::isnan(injection) ? "RadiopharmaceuticalStartDateTime (0018,1078) " +
+        Quoted(tags.RadiopharmaceuticalStartDateTime) + " does not parse as a DICOM DT value"
+                                 : std::string();
+  }
+  if (!TrimDICOMValue(tags.RadiopharmaceuticalStartTime).empty())
+  {
+    // A time without a date: the injection is taken to be on the series' day.
+    injection = DICOMDateTimeToSeconds(seriesDate, tags.RadiopharmaceuticalStartTime);
+    return std::isnan(injection) ? "RadiopharmaceuticalStartTime (0018,1072) " +
+        Quoted(tags.RadiopharmaceuticalStartTime) + " does not parse as a DICOM TM value"
+                                 : std::string();
+  }
+  return "RadiopharmaceuticalStartTime (0018,1072) and RadiopharmaceuticalStartDateTime "
+         "(0018,1078) are missing: the injection time is unknown; set it on the reader";
+}
+
+// Decay time: the dose left at t0 (DecayCorrection START: decayed from the injection to the
+// scan time; ADMIN: the injected dose). Fills the result's DecayTime, DecayedDose and
+// ScanTimeSource; returns "" or the error.
+std::string DecayedDose(const PETTags& tags, const PETOverrides& user, double dose, SUVResult& r)
+{
+  const std::string decay = Upper(TrimDICOMValue(tags.DecayCorrection));
+  if (decay == "ADMIN")
+  {
+    r.DecayTime = 0.0;
+    r.DecayedDose = dose;
+    return std::string();
+  }
+  if (decay != "START")
+  {
+    return "DecayCorrection (0054,1102) is " +
+      (decay.empty() ? std::string("missing") : Quoted(decay)) +
+      ": SUV needs images decay corrected to the scan start (START) or to the injection "
+      "(ADMIN)";
+  }
+  const double halfLife = user.RadionuclideHalfLife > 0.0
+    ? user.RadionuclideHalfLife
+    : ParseDecimalString(tags.RadionuclideHalfLife);
+  if (!(halfLife > 0.0))
+  {
+    return "RadionuclideHalfLife (0018,1075) is missing or not positive (" +
+      Quoted(tags.RadionuclideHalfLife) + "): set the half-life (s) on the reader";
+  }
+  const std::string seriesDate =
+    TrimDICOMValue(tags.SeriesDate).empty() ? tags.AcquisitionDate : tags.SeriesDate;
+  double scan = NaN, injection = NaN;
+  std::string error = ScanTime(tags, user, seriesDate, scan, r.ScanTimeSource);
+  if (error.empty())
+  {
+    error = InjectionTime(tags, user, seriesDate, injection);
+  }
+  if (!error.empty())
+  {
+    return error;
+  }
+  r.DecayTime = scan - injection;
+  if (r.DecayTime < 0.0)
+  {
+    return "the injection (RadiopharmaceuticalStart(Date)Time) is " + std::to_string(-r.DecayTime) +
+      " s after the scan time (" + r.ScanTimeSource +
+      "); with a time but no date, an injection before midnight cannot be told apart: set "
+      "the injection date and time on the reader";
+  }
+  r.DecayedDose = dose * std::exp2(-r.DecayTime / halfLife);
+  return std::string();
+}
 } // namespace
 
 const char* SUVNormalizationName(SUVNormalization type)
@@ -232,133 +507,42 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
   };
   r.Units = type == SUVNormalization::BodySurfaceArea ? "cm2/ml" : "g/ml";
 
-  const std::string units = Upper(TrimDICOMValue(tags.Units));
-  if (units.empty())
+  PixelScale scale;
+  std::string error = UnitsAndScale(tags, type, scale);
+  if (!error.empty())
   {
-    return fail("Units (0054,1001) is missing: the pixel values' units are unknown");
+    return fail(error);
   }
-
-  // The mass (g) or area (cm^2) in the numerator; needed by every path but GML body weight.
-  double weight =
-    user.PatientWeight > 0.0 ? user.PatientWeight : ParseDecimalString(tags.PatientWeight);
-  double height = user.PatientSize > 0.0 ? user.PatientSize : ParseDecimalString(tags.PatientSize);
-  const std::string sexText =
-    Upper(TrimDICOMValue(user.PatientSex.empty() ? tags.PatientSex : user.PatientSex));
-  const auto normalizingMass = [&](double& mass) -> bool
+  const Patient patient = PatientFrom(tags, user);
+  double normalizer = 0.0;
+  if (scale.IsBodyWeightSUV)
   {
-    if (!(weight > 0.0))
-    {
-      fail("PatientWeight (0010,1030) is missing or not positive (" + Quoted(tags.PatientWeight) +
-        "): set the patient's weight (kg) on the reader");
-      return false;
-    }
-    if (type == SUVNormalization::BodyWeight)
-    {
-      mass = 1000.0 * weight;
-      return true;
-    }
-    if (!(height > 0.0))
-    {
-      fail(std::string("PatientSize (0010,1020) is missing or not positive (") +
-        Quoted(tags.PatientSize) + "): " + SUVNormalizationName(type) +
-        " SUV needs the patient's height (m); set it on the reader");
-      return false;
-    }
-    if (height > 3.0 && height < 300.0 && user.PatientSize <= 0.0)
-    {
-      r.Warning += "PatientSize " + Quoted(tags.PatientSize) +
-        " is not in metres as DICOM says; read it as centimetres. ";
-      height /= 100.0;
-    }
-    if (type == SUVNormalization::BodySurfaceArea)
-    {
-      mass = 1.0e4 * BodySurfaceArea(weight, height); // cm^2
-      return true;
-    }
-    if (sexText != "M" && sexText != "F")
-    {
-      fail("PatientSex (0010,0040) is " +
-        (sexText.empty() ? std::string("missing") : Quoted(sexText)) +
-        ": lean body mass needs M or F; set it on the reader");
-      return false;
-    }
-    const double lbm = LeanBodyMass(weight, height, sexText[0], type);
-    if (!(lbm > 0.0))
-    {
-      fail(std::string(SUVNormalizationName(type)) + " gives a lean body mass of " +
-        std::to_string(lbm) + " kg for weight " + std::to_string(weight) + " kg and height " +
-        std::to_string(height) + " m; use another SUV normalisation");
-      return false;
-    }
-    mass = 1000.0 * lbm;
-    return true;
-  };
-
-  if (units == "GML")
-  {
-    // Already body-weight SUV: only a change of normaliser is left.
+    // Body-weight SUV already: only a change of normaliser is left.
     if (type == SUVNormalization::BodyWeight)
     {
       r.Valid = true;
-      r.Factor = 1.0;
-      r.NormalizingMass = weight > 0.0 ? 1000.0 * weight : 0.0;
+      r.Factor = scale.BodyWeightFactor;
+      r.NormalizingMass = patient.Weight > 0.0 ? 1000.0 * patient.Weight : 0.0;
+      r.ScanTimeSource = scale.ScanTimeSource;
       return r;
     }
-    double mass = 0.0;
-    if (!normalizingMass(mass))
+    error = BodySizeNormalizer(tags, user, patient, type, normalizer, r.Warning);
+    if (!error.empty())
     {
-      return r;
+      return fail(error);
     }
     r.Valid = true;
-    r.NormalizingMass = mass;
-    r.Factor = mass / (1000.0 * weight);
+    r.NormalizingMass = normalizer;
+    r.Factor = scale.BodyWeightFactor * normalizer / (1000.0 * patient.Weight);
     return r;
   }
 
-  double toBqml = 1.0; // pixel value -> Bq/ml
-  if (units == "CNTS")
+  error = BodySizeNormalizer(tags, user, patient, type, normalizer, r.Warning);
+  if (!error.empty())
   {
-    const double activityScale = ParseDecimalString(tags.PhilipsActivityConcentrationScaleFactor);
-    const double suvScale = ParseDecimalString(tags.PhilipsSUVScaleFactor);
-    if (activityScale > 0.0)
-    {
-      toBqml = activityScale;
-    }
-    else if (suvScale > 0.0 && type == SUVNormalization::BodyWeight)
-    {
-      r.Valid = true;
-      r.Factor = suvScale;
-      r.NormalizingMass = weight > 0.0 ? 1000.0 * weight : 0.0;
-      r.ScanTimeSource = "Philips (7053,1000)";
-      return r;
-    }
-    else if (suvScale > 0.0)
-    {
-      return fail(std::string("Units CNTS: only Philips' private SUV scale factor (7053,1000) is "
-                              "present, which gives body-weight SUV; ") +
-        SUVNormalizationName(type) +
-        " SUV needs the activity concentration scale factor (7053,1009), which is missing");
-    }
-    else
-    {
-      return fail("Units CNTS: Philips' private SUV scale factor (7053,1000) and activity "
-                  "concentration scale factor (7053,1009) are missing, so counts cannot be "
-                  "converted to activity; no other vendor's counts are supported");
-    }
+    return fail(error);
   }
-  else if (units != "BQML")
-  {
-    return fail("Units (0054,1001) " + Quoted(units) +
-      " is not supported for SUV (BQML, CNTS with Philips scale factors, or GML)");
-  }
-
-  double mass = 0.0;
-  if (!normalizingMass(mass))
-  {
-    return r;
-  }
-  r.NormalizingMass = mass;
-
+  r.NormalizingMass = normalizer;
   const double dose = user.RadionuclideTotalDose > 0.0
     ? user.RadionuclideTotalDose
     : ParseDecimalString(tags.RadionuclideTotalDose);
@@ -367,138 +551,17 @@ SUVResult ComputeSUVFactor(const PETTags& tags, SUVNormalization type, const PET
     return fail("RadionuclideTotalDose (0018,1074) is missing or not positive (" +
       Quoted(tags.RadionuclideTotalDose) + "): set the injected dose (Bq) on the reader");
   }
-
-  const std::string corrected = TrimDICOMValue(tags.CorrectedImage);
-  if (corrected.empty())
+  error = CheckCorrections(tags, r.Warning);
+  if (error.empty())
   {
-    return fail("CorrectedImage (0028,0051) is missing: cannot tell whether the images are "
-                "decay corrected (DECY)");
+    error = DecayedDose(tags, user, dose, r);
   }
-  if (!HasValue(corrected, "DECY"))
+  if (!error.empty())
   {
-    return fail("CorrectedImage (0028,0051) " + Quoted(corrected) +
-      " does not contain DECY: the images are not decay corrected");
+    return fail(error);
   }
-  if (!HasValue(corrected, "ATTN"))
-  {
-    r.Warning += "CorrectedImage (0028,0051) " + Quoted(corrected) +
-      " does not contain ATTN: the images are not attenuation corrected, SUV is not "
-      "quantitative. ";
-  }
-
-  const std::string decay = Upper(TrimDICOMValue(tags.DecayCorrection));
-  if (decay == "ADMIN")
-  {
-    r.DecayTime = 0.0;
-    r.DecayedDose = dose;
-  }
-  else if (decay == "START")
-  {
-    const double halfLife = user.RadionuclideHalfLife > 0.0
-      ? user.RadionuclideHalfLife
-      : ParseDecimalString(tags.RadionuclideHalfLife);
-    if (!(halfLife > 0.0))
-    {
-      return fail("RadionuclideHalfLife (0018,1075) is missing or not positive (" +
-        Quoted(tags.RadionuclideHalfLife) + "): set the half-life (s) on the reader");
-    }
-    // t0: the series start (SeriesDate/Time) unless the series time is missing or after the
-    // earliest acquisition (a derived series), then the earliest acquisition.
-    const std::string seriesDate =
-      TrimDICOMValue(tags.SeriesDate).empty() ? tags.AcquisitionDate : tags.SeriesDate;
-    const double series = TrimDICOMValue(tags.SeriesTime).empty()
-      ? NaN
-      : DICOMDateTimeToSeconds(seriesDate, tags.SeriesTime);
-    const std::string acqDate =
-      TrimDICOMValue(tags.AcquisitionDate).empty() ? tags.SeriesDate : tags.AcquisitionDate;
-    const double acquisition = TrimDICOMValue(tags.AcquisitionTime).empty()
-      ? NaN
-      : DICOMDateTimeToSeconds(acqDate, tags.AcquisitionTime);
-    double scan = NaN;
-    if (!TrimDICOMValue(user.ScanDateTime).empty())
-    {
-      scan = UserTimeSeconds(user.ScanDateTime, seriesDate);
-      r.ScanTimeSource = "user";
-      if (std::isnan(scan))
-      {
-        return fail("the scan time set on the reader " + Quoted(user.ScanDateTime) +
-          " is not a DICOM DT (YYYYMMDDHHMMSS) or TM (HHMMSS) value");
-      }
-    }
-    else if (!std::isnan(series) && (std::isnan(acquisition) || series <= acquisition))
-    {
-      scan = series;
-      r.ScanTimeSource = "SeriesTime";
-    }
-    else if (!std::isnan(acquisition))
-    {
-      scan = acquisition;
-      r.ScanTimeSource = "AcquisitionTime";
-    }
-    else
-    {
-      return fail("SeriesTime (0008,0031) and AcquisitionTime (0008,0032) are missing or do not "
-                  "parse (" +
-        Quoted(tags.SeriesTime) + ", " + Quoted(tags.AcquisitionTime) +
-        "): the time the images are decay corrected to is unknown; set the scan time on the "
-        "reader");
-    }
-
-    double injection = NaN;
-    if (!TrimDICOMValue(user.InjectionDateTime).empty())
-    {
-      injection = UserTimeSeconds(user.InjectionDateTime, seriesDate);
-      if (std::isnan(injection))
-      {
-        return fail("the injection time set on the reader " + Quoted(user.InjectionDateTime) +
-          " is not a DICOM DT (YYYYMMDDHHMMSS) or TM (HHMMSS) value");
-      }
-    }
-    else if (!TrimDICOMValue(tags.RadiopharmaceuticalStartDateTime).empty())
-    {
-      injection = DICOMDateTimeToSeconds(tags.RadiopharmaceuticalStartDateTime);
-      if (std::isnan(injection))
-      {
-        return fail("RadiopharmaceuticalStartDateTime (0018,1078) " +
-          Quoted(tags.RadiopharmaceuticalStartDateTime) + " does not parse as a DICOM DT value");
-      }
-    }
-    else if (!TrimDICOMValue(tags.RadiopharmaceuticalStartTime).empty())
-    {
-      // A time without a date: the injection is taken to be on the series' day.
-      injection = DICOMDateTimeToSeconds(seriesDate, tags.RadiopharmaceuticalStartTime);
-      if (std::isnan(injection))
-      {
-        return fail("RadiopharmaceuticalStartTime (0018,1072) " +
-          Quoted(tags.RadiopharmaceuticalStartTime) + " does not parse as a DICOM TM value");
-      }
-    }
-    else
-    {
-      return fail("RadiopharmaceuticalStartTime (0018,1072) and RadiopharmaceuticalStartDateTime "
-                  "(0018,1078) are missing: the injection time is unknown; set it on the reader");
-    }
-
-    r.DecayTime = scan - injection;
-    if (r.DecayTime < 0.0)
-    {
-      return fail("the injection (RadiopharmaceuticalStart(Date)Time) is " +
-        std::to_string(-r.DecayTime) + " s after the scan time (" + r.ScanTimeSource +
-        "); with a time but no date, an injection before midnight cannot be told apart: set "
-        "the injection date and time on the reader");
-    }
-    r.DecayedDose = dose * std::exp2(-r.DecayTime / halfLife);
-  }
-  else
-  {
-    return fail("DecayCorrection (0054,1102) is " +
-      (decay.empty() ? std::string("missing") : Quoted(decay)) +
-      ": SUV needs images decay corrected to the scan start (START) or to the injection "
-      "(ADMIN)");
-  }
-
   r.Valid = true;
-  r.Factor = mass * toBqml / r.DecayedDose;
+  r.Factor = normalizer * scale.ToBqml / r.DecayedDose;
   return r;
 }
 

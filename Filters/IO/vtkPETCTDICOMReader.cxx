@@ -1,7 +1,9 @@
 #include "vtkPETCTDICOMReader.h"
 
-#include "dualvisDICOMSeries.h"
+#include "dualvisDICOMFileWalker.h"
+#include "dualvisDICOMSlice.h"
 #include "dualvisSUV.h"
+#include "dualvisSeriesGeometry.h"
 
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
@@ -26,6 +28,7 @@
 vtkStandardNewMacro(vtkPETCTDICOMReader);
 
 namespace fs = std::filesystem;
+using dualvis::dicom::ListFiles;
 using dualvis::dicom::SliceHeader;
 
 namespace
@@ -51,28 +54,6 @@ void AddDouble(vtkFieldData* fd, const char* name, double value)
   array->SetName(name);
   array->InsertNextValue(value);
   fd->AddArray(array);
-}
-
-// Regular files directly in @a folder, sorted by name; hidden files left out.
-std::vector<std::string> ListFiles(const fs::path& folder, std::string& error)
-{
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-  {
-    std::error_code fileError;
-    const std::string name = it->path().filename().string();
-    if (!name.empty() && name[0] != '.' && it->is_regular_file(fileError))
-    {
-      files.push_back(it->path().string());
-    }
-  }
-  if (ec)
-  {
-    error = "cannot list the folder '" + folder.string() + "': " + ec.message();
-  }
-  std::sort(files.begin(), files.end());
-  return files;
 }
 
 struct SeriesGroup
@@ -283,8 +264,6 @@ bool vtkPETCTDICOMReader::Scan()
   }
 
   // Headers.
-  std::vector<SliceHeader> headers;
-  std::vector<std::string> skipped;
   SliceHeader preferred;
   if (!preferredFile.empty())
   {
@@ -295,43 +274,27 @@ bool vtkPETCTDICOMReader::Scan()
       return false;
     }
   }
-  for (std::size_t i = 0; i < files.size(); ++i)
+  const double fileCount = static_cast<double>(files.size());
+  dualvis::dicom::FileSurvey survey = dualvis::dicom::SurveyFiles(files,
+    [this, fileCount](std::size_t done)
+    { this->UpdateProgress(0.2 * static_cast<double>(done) / fileCount); });
+  if (!survey.Error.empty())
   {
-    SliceHeader h;
-    const std::string why = dualvis::dicom::ReadSliceHeader(files[i], h);
-    if (why.empty())
-    {
-      headers.push_back(std::move(h));
-    }
-    else if (dualvis::dicom::LooksLikeDICOM(files[i]))
-    {
-      // It says it is DICOM and cannot be read: a slice of the series may be lost.
-      in.ScanError = "'" + files[i] +
-        "' starts like a DICOM file but its header cannot be read: " + why +
-        "; the file is truncated or damaged (remove it to read the others)";
-      return false;
-    }
-    else
-    {
-      skipped.push_back("'" + files[i] + "': " + why);
-    }
-    if (i % 16 == 0)
-    {
-      this->UpdateProgress(0.2 * static_cast<double>(i + 1) / static_cast<double>(files.size()));
-    }
-  }
-  if (headers.empty())
-  {
-    in.ScanError = "no DICOM image files in " + where + " (" + std::to_string(skipped.size()) +
-      " skipped; the first: " + skipped.front() + ")";
+    in.ScanError = survey.Error;
     return false;
   }
-  if (!skipped.empty())
+  std::vector<SliceHeader>& headers = survey.Images;
+  if (headers.empty())
   {
-    std::ostringstream w;
-    w << "skipped " << skipped.size() << " file(s) in " << where
-      << " that are not DICOM images; the first: " << skipped.front();
-    vtkWarningMacro(<< w.str());
+    in.ScanError = "no DICOM image files in " + where + " (" +
+      std::to_string(survey.Skipped.size()) + " skipped; the first: " + survey.Skipped.front() +
+      ")";
+    return false;
+  }
+  const std::string skippedWarning = dualvis::dicom::SkippedFilesWarning(survey, where);
+  if (!skippedWarning.empty())
+  {
+    vtkWarningMacro(<< skippedWarning);
   }
 
   // Series.

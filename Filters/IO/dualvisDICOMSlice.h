@@ -1,16 +1,12 @@
-// Private to DualVisibility::IO: the DICOM side of vtkPETCTDICOMReader. The header uses only
-// the C++ library; GDCM stays inside dualvisDICOMSeries.cxx.
-//
-// ReadSliceHeader and ReadSlicePixels talk to GDCM; ComputeSeriesGeometry is plain geometry
-// (sort along the slice normal, spacing from positions, tilt, missing and uneven slices).
-#ifndef dualvisDICOMSeries_h
-#define dualvisDICOMSeries_h
+// Private to DualVisibility::IO: one DICOM file read with GDCM, its header (SliceHeader,
+// ReadSliceHeader) and its pixels (ReadSlicePixels). The header uses only the C++ library;
+// GDCM stays inside dualvisDICOMSlice.cxx.
+#ifndef dualvisDICOMSlice_h
+#define dualvisDICOMSlice_h
 
 #include "dualvisSUV.h"
 
-#include <cstddef>
 #include <string>
-#include <vector>
 
 namespace dualvis
 {
@@ -62,28 +58,6 @@ std::string ReadSlicePixels(const SliceHeader& header, float* out);
 
 /// Whether @a path starts like a DICOM file (the "DICM" magic, or a readable dataset).
 bool LooksLikeDICOM(const std::string& path);
-
-/// The volume that a set of slices of one series makes.
-struct SeriesGeometry
-{
-  std::string Error;              ///< "" when the slices make a volume
-  std::string Warning;            ///< uneven spacing and other things worth saying
-  std::vector<std::size_t> Order; ///< slice indices, sorted along the normal
-  std::vector<double> Positions;  ///< position of each sorted slice along the normal (mm)
-  double Origin[3] = { 0.0, 0.0, 0.0 };
-  double Spacing[3] = { 1.0, 1.0, 1.0 };
-  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; ///< row-major, columns = i, j, k axes
-  int Dimensions[3] = { 0, 0, 0 };
-  double GapMin = 0.0, GapMax = 0.0, GapMean = 0.0, GapMedian = 0.0;
-  double MaxPositionDeviation = 0.0; ///< largest |position - uniform grid position| (mm)
-};
-
-/// Sorts @a slices along the slice normal (row x column direction) and works out the volume.
-/// Refuses (Error) differing sizes or orientations, slices off the normal (gantry tilt),
-/// duplicate positions and gaps over 1.5 x the median (missing slices). Gaps that differ by
-/// more than @a relativeGapTolerance x the mean gap give a Warning; the volume uses the mean.
-SeriesGeometry ComputeSeriesGeometry(
-  const std::vector<SliceHeader>& slices, double relativeGapTolerance);
 
 } // namespace dicom
 } // namespace dualvis

@@ -1,0 +1,43 @@
+// Private to DualVisibility::IO: the volume that a set of slices of one series makes, in
+// plain C++ (no GDCM, no VTK): sort along the slice normal, spacing from the positions, and
+// the checks for tilt, missing, duplicated and uneven slices.
+#ifndef dualvisSeriesGeometry_h
+#define dualvisSeriesGeometry_h
+
+#include "dualvisDICOMSlice.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace dualvis
+{
+namespace dicom
+{
+
+/// The volume that a set of slices of one series makes.
+struct SeriesGeometry
+{
+  std::string Error;              ///< "" when the slices make a volume
+  std::string Warning;            ///< uneven spacing and other things worth saying
+  std::vector<std::size_t> Order; ///< slice indices, sorted along the normal
+  std::vector<double> Positions;  ///< position of each sorted slice along the normal (mm)
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Spacing[3] = { 1.0, 1.0, 1.0 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; ///< row-major, columns = i, j, k axes
+  int Dimensions[3] = { 0, 0, 0 };
+  double GapMin = 0.0, GapMax = 0.0, GapMean = 0.0, GapMedian = 0.0;
+  double MaxPositionDeviation = 0.0; ///< largest |position - uniform grid position| (mm)
+};
+
+/// Sorts @a slices along the slice normal (row x column direction) and works out the volume.
+/// Refuses (Error) differing sizes or orientations, slices off the normal (gantry tilt),
+/// duplicate positions and gaps over 1.5 x the median (missing slices). Gaps that differ by
+/// more than @a relativeGapTolerance x the mean gap give a Warning; the volume uses the mean.
+SeriesGeometry ComputeSeriesGeometry(
+  const std::vector<SliceHeader>& slices, double relativeGapTolerance);
+
+} // namespace dicom
+} // namespace dualvis
+
+#endif
