@@ -194,7 +194,8 @@ struct VolumeSampler
     }
   }
 
-  // Trilinear interpolation at a continuous index; false outside the point bounds.
+  // Trilinear interpolation at a continuous index; false outside the point bounds or where
+  // a voxel it touches is not finite.
   bool Sample(const Vec3& idx, double& value) const
   {
     vtkIdType i0[3];
@@ -229,7 +230,7 @@ struct VolumeSampler
     const double c0 = c00 + f[1] * (c10 - c00);
     const double c1 = c01 + f[1] * (c11 - c01);
     value = c0 + f[2] * (c1 - c0);
-    return !std::isnan(value);
+    return std::isfinite(value); // a sample touching NaN or +-inf is not usable
   }
 
   // Parameter interval where the ray o + t d lies inside the point bounds (slab test).

@@ -4,6 +4,7 @@ set(classes
 # GLSL lives in .glsl files, turned into C strings at build time.
 set(shaders
   glsl/vtkDualVisibilityDeclarations.glsl
+  glsl/vtkDualVisibilityPointBounds.glsl
   glsl/vtkDualVisibilityRayInit.glsl
   glsl/vtkDualVisibilityAccumulate.glsl)
 set(shader_sources)
@@ -20,6 +21,10 @@ endforeach ()
 vtk_module_add_module(DualVisibility::Rendering
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+                  dualvisHistogramBuffer.cxx
+                  dualvisShaderHooks.cxx
+  PRIVATE_HEADERS ${shader_headers}
+                  dualvisHistogramBuffer.h
+                  dualvisShaderHooks.h)
 vtk_module_compile_options(DualVisibility::Rendering
   PRIVATE ${DUALVISIBILITY_WARNINGS})

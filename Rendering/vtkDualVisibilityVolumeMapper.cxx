@@ -1,10 +1,9 @@
 #include "vtkDualVisibilityVolumeMapper.h"
 
 #include "dualvis/VisibilityMath.h"
+#include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
-#include "vtkDualVisibilityAccumulate.h"
-#include "vtkDualVisibilityDeclarations.h"
-#include "vtkDualVisibilityRayInit.h"
+#include "dualvisShaderHooks.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
@@ -19,8 +18,12 @@
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderPass.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
+#include <vtkPlaneCollection.h>
 #include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
 #include <vtkShaderProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
@@ -36,6 +39,7 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,21 +49,10 @@ vtkCxxSetObjectMacro(vtkDualVisibilityVolumeMapper, ROIMatrix, vtkMatrix4x4);
 namespace
 {
 constexpr int MaximumInputs = 2;
+constexpr int MaximumBins = 65536;
+// VTK 9.2's ray caster declares and applies at most this many clipping planes.
+constexpr int MaximumClippingPlanes = 8;
 
-// The line VTK's composer writes for every composited sample, in single- and multi-volume
-// composite mode (vtkVolumeShaderComposer.h, ShadingSingleInput / ShadingMultipleInputs).
-const std::string CompositingLine =
-  "g_fragColor = (1.0f - g_fragColor.a) * g_srcColor + g_fragColor;";
-
-// Multi-volume mode samples each input on its own line; the tag tells which one is current.
-std::string SamplingLine(int input)
-{
-  return "vec4 scalar = texture3D(in_volume[" + std::to_string(input) + "], texPos);";
-}
-} // namespace
-
-namespace
-{
 bool HasFiniteValuesOnly(vtkDataArray* array);
 }
 
@@ -68,10 +61,13 @@ struct vtkDualVisibilityVolumeMapper::Internals
   std::string ModalityNames[MaximumInputs] = { "CT", "PET" };
   vtkNew<vtkTable> Table;
   double Totals[MaximumInputs] = { 0.0, 0.0 };
-  GLuint Buffer = 0;
-  std::size_t BufferWords = 0;
-  vtkWeakPointer<vtkShaderProperty> HookedProperty; // where our shader code is installed
-  std::set<std::string> Warned;                     // reasons warned about once
+  dualvis::HistogramBuffer Buffer;
+  vtkWeakPointer<vtkShaderProperty> HookedProperty;   // where our shader code is installed
+  dualvis::ShaderHookLayout HookedLayout;             // what it is installed for
+  std::vector<dualvis::ModalityHistogram> Modalities; // binning of the render being drawn
+  bool ReachedGPURender = false;
+  std::string InputProblem;     // found before VTK's own checks, for a render VTK refuses
+  std::set<std::string> Warned; // reasons warned about once
   // The NaN scan runs again only when an input's scalars change.
   vtkWeakPointer<vtkDataArray> Scanned[MaximumInputs];
   vtkMTimeType ScannedTime[MaximumInputs] = { 0, 0 };
@@ -183,51 +179,27 @@ vtkMTimeType vtkDualVisibilityVolumeMapper::GetMTime()
 
 void vtkDualVisibilityVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Internal->Buffer)
-  {
-    if (auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(window))
-    {
-      renWin->MakeCurrent();
-      glDeleteBuffers(1, &this->Internal->Buffer);
-    }
-    this->Internal->Buffer = 0;
-    this->Internal->BufferWords = 0;
-  }
+  this->Internal->Buffer.Release(window);
   this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkDualVisibilityVolumeMapper::SetNumberOfBins(int bins)
+{
+  if (bins < 1 || bins > MaximumBins)
+  {
+    vtkErrorMacro(<< "NumberOfBins " << bins << " refused: it must be 1 to " << MaximumBins
+                  << "; keeping " << this->NumberOfBins << ".");
+    return;
+  }
+  if (this->NumberOfBins != bins)
+  {
+    this->NumberOfBins = bins;
+    this->Modified();
+  }
 }
 
 namespace
 {
-// Installs or removes our shader code on the shader property VTK uses for this render.
-void InstallShaderHooks(vtkShaderProperty* property, bool multiVolume)
-{
-  property->AddFragmentShaderReplacement(
-    "//VTK::System::Dec", false, vtkDualVisibilityDeclarations, false);
-  property->AddFragmentShaderReplacement(
-    "//VTK::Matrices::Init", false, vtkDualVisibilityRayInit, false);
-  property->AddFragmentShaderReplacement(
-    CompositingLine, false, std::string(vtkDualVisibilityAccumulate) + CompositingLine, true);
-  if (multiVolume)
-  {
-    for (int i = 0; i < MaximumInputs; ++i)
-    {
-      property->AddFragmentShaderReplacement(SamplingLine(i), false,
-        SamplingLine(i) + " g_dvVolume = " + std::to_string(i) + ";", false);
-    }
-  }
-}
-
-void RemoveShaderHooks(vtkShaderProperty* property)
-{
-  property->ClearFragmentShaderReplacement("//VTK::System::Dec", false);
-  property->ClearFragmentShaderReplacement("//VTK::Matrices::Init", false);
-  property->ClearFragmentShaderReplacement(CompositingLine, false);
-  for (int i = 0; i < MaximumInputs; ++i)
-  {
-    property->ClearFragmentShaderReplacement(SamplingLine(i), false);
-  }
-}
-
 // Integer scalars are always finite; floating-point ones are scanned.
 template <typename T>
 bool AllFinite(const T* values, vtkIdType n)
@@ -276,34 +248,282 @@ void vtkDualVisibilityVolumeMapper::RefreshMultiVolumeBounds(vtkMultiVolume* mul
   }
 }
 
+void vtkDualVisibilityVolumeMapper::SetInvalid(const std::string& reason)
+{
+  Internals& internal = *this->Internal;
+  internal.Table->Initialize();
+  std::fill_n(internal.Totals, MaximumInputs, 0.0);
+  this->HistogramsValid = false;
+  this->InvalidReason = reason;
+  if (internal.Warned.insert(reason).second)
+  {
+    vtkWarningMacro(<< "Visibility histograms are invalid: " << reason << ".");
+  }
+  vtkNew<vtkStringArray> why;
+  why->SetName("InvalidReason");
+  why->InsertNextValue(reason);
+  internal.Table->GetFieldData()->AddArray(why);
+}
+
+std::string vtkDualVisibilityVolumeMapper::FindRefusal(vtkVolume*)
+{
+  // With a fixed sample distance VTK marches in steps of it: 0 or NaN would take minutes.
+  const bool fixedDistance =
+    !this->AutoAdjustSampleDistances && !this->LockSampleDistanceToInputSpacing;
+  if (fixedDistance && !(this->SampleDistance > 0.0f && std::isfinite(this->SampleDistance)))
+  {
+    std::ostringstream why;
+    why << "SampleDistance is " << this->SampleDistance
+        << ": it must be a positive number of world units; nothing is drawn";
+    return why.str();
+  }
+  return "";
+}
+
+void vtkDualVisibilityVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& internal = *this->Internal;
+  if (ren->GetSelector())
+  {
+    this->Superclass::Render(ren, vol); // picking: the histograms stay as they were
+    return;
+  }
+  const std::string refusal = this->FindRefusal(vol);
+  if (!refusal.empty())
+  {
+    if (internal.Warned.insert(refusal).second)
+    {
+      vtkErrorMacro(<< "Render refused: " << refusal << ".");
+    }
+    this->SetInvalid(refusal);
+    this->InvokeEvent(HistogramsUpdatedEvent, internal.Table.Get());
+    return;
+  }
+
+  // Inputs VTK's own checks refuse without saying so to the histograms.
+  internal.InputProblem.clear();
+  auto* multi = vtkMultiVolume::SafeDownCast(vol);
+  for (int port = 0; port < MaximumInputs && internal.InputProblem.empty(); ++port)
+  {
+    const bool wanted = multi ? multi->GetVolume(port) != nullptr : port == 0;
+    if (!wanted || port >= this->GetNumberOfInputPorts())
+    {
+      continue;
+    }
+    auto* input = this->GetNumberOfInputConnections(port) > 0
+      ? vtkDataSet::SafeDownCast(this->GetInputDataObject(port, 0))
+      : nullptr;
+    const std::string which =
+      "input " + std::to_string(port) + " (" + internal.ModalityNames[port] + ")";
+    if (!input)
+    {
+      internal.InputProblem = multi ? "the vtkMultiVolume has a volume on port " +
+          std::to_string(port) + " but the mapper has no " + which
+                                    : "the mapper has no " + which;
+    }
+    else if (input->GetNumberOfPoints() == 0)
+    {
+      internal.InputProblem = which + " is empty";
+    }
+    else
+    {
+      int cellFlag = 0;
+      vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+        input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+      if (!scalars)
+      {
+        internal.InputProblem = which + " has no scalars to render";
+      }
+    }
+  }
+
+  internal.ReachedGPURender = false;
+  this->Superclass::Render(ren, vol);
+  if (!internal.ReachedGPURender && this->ComputeHistograms)
+  {
+    this->SetInvalid(internal.InputProblem.empty()
+        ? "VTK's ray caster drew nothing for this render (see its messages)"
+        : internal.InputProblem);
+    this->InvokeEvent(HistogramsUpdatedEvent, internal.Table.Get());
+  }
+}
+
+std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
+  vtkVolume* vol, bool multiMode, int inputs)
+{
+  Internals& internal = *this->Internal;
+  if (!(GLEW_VERSION_4_3 || GLEW_ARB_shader_storage_buffer_object))
+  {
+    return "this OpenGL context lacks OpenGL 4.3 / GL_ARB_shader_storage_buffer_object";
+  }
+  if (!internal.InputProblem.empty())
+  {
+    return internal.InputProblem;
+  }
+  for (int port = 0; port < inputs; ++port)
+  {
+    vtkDataSet* input = this->GetTransformedInput(port);
+    int cellFlag = 0;
+    vtkDataArray* scalars = input
+      ? vtkAbstractMapper::GetScalars(
+          input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+      : nullptr;
+    const std::string which =
+      "input " + std::to_string(port) + " (" + internal.ModalityNames[port] + ")";
+    if (!scalars)
+    {
+      return which + " has no scalars to render";
+    }
+    if (scalars->GetNumberOfComponents() != 1)
+    {
+      return which + " has " + std::to_string(scalars->GetNumberOfComponents()) +
+        " components; histograms need single-component scalars";
+    }
+    if (!internal.IsFinite(port, scalars))
+    {
+      return which +
+        " holds NaN or infinite values, which the GPU samples undefined; "
+        "replace them first";
+    }
+  }
+  auto* multi = vtkMultiVolume::SafeDownCast(vol);
+  if (multiMode &&
+    multi->GetVolume(0)->GetProperty()->HasGradientOpacity() !=
+      multi->GetVolume(1)->GetProperty()->HasGradientOpacity())
+  {
+    return "VTK's multi-volume path draws nothing when only one volume has gradient opacity";
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return "visibility needs composite blending (the blend mode is not composite)";
+  }
+  if (this->ImageSampleDistance != 1.0f)
+  {
+    return "ImageSampleDistance is not 1: fewer rays are cast than pixels drawn";
+  }
+  if (this->UseDepthPass)
+  {
+    return "the depth pass starts rays at an isosurface, not at the volume";
+  }
+  if (multiMode && this->Cropping)
+  {
+    return "cropping is not supported by VTK's multi-volume path (it renders nothing); "
+           "use clipping planes";
+  }
+  const int planes = this->ClippingPlanes ? this->ClippingPlanes->GetNumberOfItems() : 0;
+  if (planes > MaximumClippingPlanes)
+  {
+    return std::to_string(planes) + " clipping planes are set; VTK's ray caster applies at most " +
+      std::to_string(MaximumClippingPlanes) + " (its image is wrong too)";
+  }
+  if (this->ROIEnabled && this->ROIMatrix && this->ROIMatrix->Determinant() == 0.0)
+  {
+    return "the ROI matrix is singular (the box has no volume); use empty ROIBounds "
+           "(min > max) to count nothing";
+  }
+  if (vol->GetPropertyKeys() && vol->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return "volumetric depth peeling (translucent geometry) splits rays over several passes";
+  }
+  return "";
+}
+
+std::string vtkDualVisibilityVolumeMapper::SetHistogramUniforms(
+  vtkShaderProperty* property, int inputs)
+{
+  Internals& internal = *this->Internal;
+  std::string reason;
+  internal.Modalities.clear();
+  vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
+  uniforms->SetUniformi("dvNumberOfBins", this->NumberOfBins);
+  uniforms->SetUniformf("dvFixedPointScale", static_cast<float>(dualvis::FixedPointScale));
+  for (int port = 0; port < MaximumInputs; ++port)
+  {
+    float map[2] = { 0.0f, 0.0f };
+    if (port < inputs && reason.empty())
+    {
+      // VTK normalises each texture by the array's finite range; bins are in data units.
+      int cellFlag = 0;
+      vtkDataArray* scalars = vtkAbstractMapper::GetScalars(this->GetTransformedInput(port),
+        this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+      double data[2];
+      scalars->GetFiniteRange(data, 0);
+      double range[2];
+      if (dualvis::ResolveHistogramRange(this->AutomaticHistogramRanges[port],
+            this->HistogramRanges[port], data, range) == dualvis::RangeStatus::Invalid)
+      {
+        reason = "the histogram range of input " + std::to_string(port) + " is empty";
+        range[0] = 0.0;
+        range[1] = 1.0;
+      }
+      const double binsPerUnit = this->NumberOfBins / (range[1] - range[0]);
+      map[0] = static_cast<float>((data[1] - data[0]) * binsPerUnit);
+      map[1] = static_cast<float>((data[0] - range[0]) * binsPerUnit);
+      internal.Modalities.push_back({ internal.ModalityNames[port],
+        dualvis::HistogramBinning(range[0], range[1], this->NumberOfBins),
+        dualvis::VisibilityHistogram(this->NumberOfBins) });
+    }
+    uniforms->SetUniform2f(port == 0 ? "dvBinMap0" : "dvBinMap1", map);
+  }
+  uniforms->SetUniformi("dvROIEnabled", this->ROIEnabled ? 1 : 0);
+  const float roiMin[3] = { static_cast<float>(this->ROIBounds[0]),
+    static_cast<float>(this->ROIBounds[2]), static_cast<float>(this->ROIBounds[4]) };
+  const float roiMax[3] = { static_cast<float>(this->ROIBounds[1]),
+    static_cast<float>(this->ROIBounds[3]), static_cast<float>(this->ROIBounds[5]) };
+  uniforms->SetUniform3f("dvROIMin", roiMin);
+  uniforms->SetUniform3f("dvROIMax", roiMax);
+  vtkNew<vtkMatrix4x4> worldToBox;
+  if (this->ROIMatrix)
+  {
+    vtkMatrix4x4::Invert(this->ROIMatrix, worldToBox);
+  }
+  worldToBox->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
+  uniforms->SetUniformMatrix("dvWorldToBox", worldToBox);
+  return reason;
+}
+
+void vtkDualVisibilityVolumeMapper::FillTable(const std::vector<std::uint32_t>& words, int inputs)
+{
+  Internals& internal = *this->Internal;
+  internal.Table->Initialize();
+  std::fill_n(internal.Totals, MaximumInputs, 0.0);
+  for (std::size_t m = 0; m < internal.Modalities.size() && static_cast<int>(m) < inputs; ++m)
+  {
+    for (int b = 0; b < this->NumberOfBins; ++b)
+    {
+      const std::size_t w = 2 * (m * this->NumberOfBins + b);
+      const std::uint64_t sum =
+        static_cast<std::uint64_t>(words[w]) | (static_cast<std::uint64_t>(words[w + 1]) << 32);
+      internal.Modalities[m].Histogram.AddFixedPoint(b, sum);
+    }
+    internal.Totals[m] = internal.Modalities[m].Histogram.GetTotal();
+  }
+  dualvis::FillHistogramTable(internal.Modalities, internal.Table);
+}
+
 void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& internal = *this->Internal;
+  internal.ReachedGPURender = true;
   auto* multi = vtkMultiVolume::SafeDownCast(vol);
-  const bool multiMode = multi && this->GetInputCount() > 1;
-  // The prop whose shader property VTK reads (vtkOpenGLGPUVolumeRayCastMapper::BuildShader).
-  vtkVolume* active = multiMode ? vol : (multi ? multi->GetVolume(0) : vol);
-  vtkShaderProperty* shaderProperty = active ? active->GetShaderProperty() : nullptr;
+  int inputs = 0;
+  while (inputs < MaximumInputs && inputs < this->GetNumberOfInputPorts() &&
+    this->GetNumberOfInputConnections(inputs) > 0 && this->GetTransformedInput(inputs))
+  {
+    ++inputs;
+  }
+  const bool multiMode = multi && inputs > 1;
+  // The shader property VTK reads is the one of the prop being rendered (in multi-volume
+  // mode the vtkMultiVolume's own); the final shader is checked below in any case.
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
 
-  if (internal.HookedProperty && internal.HookedProperty != shaderProperty)
-  {
-    RemoveShaderHooks(internal.HookedProperty);
-    internal.HookedProperty = nullptr;
-  }
-  if (!this->ComputeHistograms || !shaderProperty)
-  {
-    if (internal.HookedProperty)
-    {
-      RemoveShaderHooks(internal.HookedProperty);
-      internal.HookedProperty = nullptr;
-    }
-    this->Superclass::GPURender(ren, vol);
-    return;
-  }
   if (ren->GetSelector())
   {
     // A picking pass: what it draws is not what the user sees; keep the last histograms.
-    shaderProperty->GetFragmentCustomUniforms()->SetUniformi("dvAccumulate", 0);
+    if (internal.HookedProperty)
+    {
+      internal.HookedProperty->GetFragmentCustomUniforms()->SetUniformi("dvAccumulate", 0);
+    }
     this->Superclass::GPURender(ren, vol);
     return;
   }
@@ -315,156 +535,43 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->RefreshMultiVolumeBounds(multi);
   }
 
-  // --- Can the histograms be right for this render? ----------------------------------------
-  // Without SSBOs our shader code would not even compile: it is not installed then.
+  // --- Can the histograms be right for this render? Which hooks does it need? --------------
   const bool supported = GLEW_VERSION_4_3 || GLEW_ARB_shader_storage_buffer_object;
   std::string reason =
-    supported ? "" : "this OpenGL context lacks OpenGL 4.3 / GL_ARB_shader_storage_buffer_object";
-  const int inputs = multiMode ? MaximumInputs : 1;
-  std::vector<vtkDataArray*> scalars(inputs, nullptr);
-  for (int port = 0; port < inputs && reason.empty(); ++port)
+    this->ComputeHistograms ? this->FindInvalidReason(vol, multiMode, inputs) : "";
+  dualvis::ShaderHookLayout layout;
+  layout.Inputs = std::max(inputs, 1);
+  layout.MultiVolume = multiMode;
+  layout.Histograms = this->ComputeHistograms && supported;
+  if (internal.HookedProperty &&
+    (internal.HookedProperty != shaderProperty || internal.HookedLayout != layout))
   {
-    vtkDataSet* input = this->GetTransformedInput(port);
-    int cellFlag = 0;
-    scalars[port] = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-                              this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-                          : nullptr;
-    if (!scalars[port])
-    {
-      reason = "input " + std::to_string(port) + " has no scalars to render";
-    }
-    else if (scalars[port]->GetNumberOfComponents() != 1)
-    {
-      reason = "input " + std::to_string(port) + " has " +
-        std::to_string(scalars[port]->GetNumberOfComponents()) +
-        " components; histograms need single-component scalars";
-    }
-    else if (!internal.IsFinite(port, scalars[port]))
-    {
-      reason = "input " + std::to_string(port) +
-        " holds NaN or infinite values, which the GPU samples undefined; replace them first";
-    }
+    dualvis::ShaderHooks::Remove(internal.HookedProperty);
+    internal.HookedProperty = nullptr;
   }
-  if (!reason.empty())
+  if (!internal.HookedProperty)
   {
-    // already known
-  }
-  else if (multiMode &&
-    multi->GetVolume(0)->GetProperty()->HasGradientOpacity() !=
-      multi->GetVolume(1)->GetProperty()->HasGradientOpacity())
-  {
-    reason = "VTK's multi-volume path draws nothing when only one volume has gradient opacity";
-  }
-  else if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    reason = "visibility needs composite blending (the blend mode is not composite)";
-  }
-  else if (this->ImageSampleDistance != 1.0f)
-  {
-    reason = "ImageSampleDistance is not 1: fewer rays are cast than pixels drawn";
-  }
-  else if (this->UseDepthPass)
-  {
-    reason = "the depth pass starts rays at an isosurface, not at the volume";
-  }
-  else if (multiMode && this->Cropping)
-  {
-    reason = "cropping is not supported by VTK's multi-volume path (it renders nothing); "
-             "use clipping planes";
-  }
-  else if (vol->GetPropertyKeys() &&
-    vol->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses()))
-  {
-    reason = "volumetric depth peeling (translucent geometry) splits rays over several passes";
-  }
-
-  if (!supported)
-  {
-    if (internal.HookedProperty)
-    {
-      RemoveShaderHooks(internal.HookedProperty);
-      internal.HookedProperty = nullptr;
-    }
-  }
-  else if (!internal.HookedProperty)
-  {
-    InstallShaderHooks(shaderProperty, multiMode);
+    dualvis::ShaderHooks::Install(shaderProperty, layout);
     internal.HookedProperty = shaderProperty;
+    internal.HookedLayout = layout;
   }
 
-  // --- Uniforms: binning, ROI ------------------------------------------------------------
-  std::vector<dualvis::ModalityHistogram> modalities;
-  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
-  if (supported)
-  {
-    uniforms->SetUniformi("dvAccumulate", reason.empty() ? 1 : 0);
-    uniforms->SetUniformi("dvNumberOfBins", this->NumberOfBins);
-    uniforms->SetUniformf("dvFixedPointScale", static_cast<float>(dualvis::FixedPointScale));
-    for (int port = 0; port < MaximumInputs; ++port)
-    {
-      float map[2] = { 0.0f, 0.0f };
-      if (port < inputs && reason.empty())
-      {
-        // VTK normalises each texture by the array's finite range; bins are in data units.
-        double data[2];
-        scalars[port]->GetFiniteRange(data, 0);
-        double range[2];
-        if (dualvis::ResolveHistogramRange(this->AutomaticHistogramRanges[port],
-              this->HistogramRanges[port], data, range) == dualvis::RangeStatus::Invalid)
-        {
-          reason = "the histogram range of input " + std::to_string(port) + " is empty";
-          range[0] = 0.0;
-          range[1] = 1.0;
-        }
-        const double binsPerUnit = this->NumberOfBins / (range[1] - range[0]);
-        map[0] = static_cast<float>((data[1] - data[0]) * binsPerUnit);
-        map[1] = static_cast<float>((data[0] - range[0]) * binsPerUnit);
-        modalities.push_back({ internal.ModalityNames[port],
-          dualvis::HistogramBinning(range[0], range[1], this->NumberOfBins),
-          dualvis::VisibilityHistogram(this->NumberOfBins) });
-      }
-      uniforms->SetUniform2f(port == 0 ? "dvBinMap0" : "dvBinMap1", map);
-    }
-    uniforms->SetUniformi("dvROIEnabled", this->ROIEnabled ? 1 : 0);
-    const float roiMin[3] = { static_cast<float>(this->ROIBounds[0]),
-      static_cast<float>(this->ROIBounds[2]), static_cast<float>(this->ROIBounds[4]) };
-    const float roiMax[3] = { static_cast<float>(this->ROIBounds[1]),
-      static_cast<float>(this->ROIBounds[3]), static_cast<float>(this->ROIBounds[5]) };
-    uniforms->SetUniform3f("dvROIMin", roiMin);
-    uniforms->SetUniform3f("dvROIMax", roiMax);
-    vtkNew<vtkMatrix4x4> worldToBox;
-    if (this->ROIMatrix)
-    {
-      vtkMatrix4x4::Invert(this->ROIMatrix, worldToBox);
-    }
-    worldToBox->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
-    uniforms->SetUniformMatrix("dvWorldToBox", worldToBox);
-    if (!reason.empty())
-    {
-      uniforms->SetUniformi("dvAccumulate", 0);
-    }
-  }
-
-  // --- Render with the histogram buffer bound at block binding 0 --------------------------
+  // --- Uniforms, and the buffer bound at block binding 0 -----------------------------------
   const std::size_t words = 2 * static_cast<std::size_t>(MaximumInputs) * this->NumberOfBins;
-  if (supported && reason.empty())
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+  bool prepared = false;
+  if (layout.Histograms)
   {
-    if (!internal.Buffer)
+    // Every uniform is set on every render: VTK declares custom uniforms from what is set.
+    const std::string binning =
+      this->SetHistogramUniforms(shaderProperty, reason.empty() ? inputs : 0);
+    reason = reason.empty() ? binning : reason;
+    if (reason.empty())
     {
-      glGenBuffers(1, &internal.Buffer);
+      reason = internal.Buffer.Prepare(renWin, words);
+      prepared = true;
     }
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, internal.Buffer);
-    const std::vector<GLuint> zeros(words, 0u);
-    if (internal.BufferWords != words)
-    {
-      glBufferData(GL_SHADER_STORAGE_BUFFER, words * sizeof(GLuint), zeros.data(), GL_DYNAMIC_READ);
-      internal.BufferWords = words;
-    }
-    else
-    {
-      glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, words * sizeof(GLuint), zeros.data());
-    }
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, internal.Buffer);
+    uniforms->SetUniformi("dvAccumulate", reason.empty() ? 1 : 0);
   }
   {
     // One fragment per pixel: multisampling would run the ray caster on edge pixels twice.
@@ -474,45 +581,56 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->Superclass::GPURender(ren, vol);
   }
 
-  // --- Read back -----------------------------------------------------------------------------
-  internal.Table->Initialize();
-  std::fill_n(internal.Totals, MaximumInputs, 0.0);
-  this->HistogramsValid = supported && reason.empty();
-  this->InvalidReason = reason;
-  if (this->HistogramsValid)
+  // --- Did every hook land in the shader VTK compiled? --------------------------------------
+  std::string hookProblem;
+  vtkShaderProgram* program = renWin->GetShaderCache()->GetLastShaderBound();
+  const std::string source = program && program->GetFragmentShader()
+    ? program->GetFragmentShader()->GetSource()
+    : std::string();
+  if (!dualvis::ShaderHooks::IsRayCastShader(source))
   {
-    const auto start = std::chrono::steady_clock::now();
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<GLuint> words32(words);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, internal.Buffer);
-    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, words * sizeof(GLuint), words32.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    for (std::size_t m = 0; m < modalities.size(); ++m)
-    {
-      for (int b = 0; b < this->NumberOfBins; ++b)
-      {
-        const std::size_t w = 2 * (m * this->NumberOfBins + b);
-        const std::uint64_t sum = static_cast<std::uint64_t>(words32[w]) |
-          (static_cast<std::uint64_t>(words32[w + 1]) << 32);
-        modalities[m].Histogram.AddFixedPoint(b, sum);
-      }
-      internal.Totals[m] = modalities[m].Histogram.GetTotal();
-    }
-    dualvis::FillHistogramTable(modalities, internal.Table);
-    this->LastReadBackSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    hookProblem = "the ray-cast shader VTK used could not be read to check our hooks";
   }
   else
   {
-    if (internal.Warned.insert(reason).second)
+    hookProblem = dualvis::ShaderHooks::Verify(source, layout);
+  }
+  if (!this->ComputeHistograms)
+  {
+    if (!hookProblem.empty() && internal.Warned.insert(hookProblem).second)
     {
-      vtkWarningMacro(<< "Visibility histograms are invalid: " << reason << ".");
+      vtkWarningMacro(<< "Inputs may be drawn beyond their bounds: " << hookProblem << ".");
     }
-    vtkNew<vtkStringArray> why;
-    why->SetName("InvalidReason");
-    why->InsertNextValue(reason);
-    internal.Table->GetFieldData()->AddArray(why);
+    return;
+  }
+
+  // --- Read back -----------------------------------------------------------------------------
+  if (reason.empty())
+  {
+    reason = hookProblem;
+  }
+  if (prepared)
+  {
+    // Read back (which also unbinds) even when the result is not used.
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::uint32_t> words32;
+    const std::string error = internal.Buffer.ReadBack(words32);
+    this->LastReadBackSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    reason = reason.empty() ? error : reason;
+    if (reason.empty())
+    {
+      this->FillTable(words32, inputs);
+    }
+  }
+  if (reason.empty())
+  {
+    this->HistogramsValid = true;
+    this->InvalidReason.clear();
+  }
+  else
+  {
+    this->SetInvalid(reason);
   }
   this->InvokeEvent(HistogramsUpdatedEvent, internal.Table.Get());
 }

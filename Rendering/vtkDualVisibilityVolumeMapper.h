@@ -21,14 +21,23 @@
  * what they remove from drawing and counting; the ROI cuboid (bounds in a box frame placed by
  * a box-to-world matrix) restricts counting only.
  *
- * Where the histograms cannot be right, they are marked invalid (GetHistogramsValid(),
+ * With two inputs, each is composited only inside its own point bounds, as VTK composites a
+ * single volume and as the CPU reference does (VTK 9.2's multi-volume path alone would
+ * composite a coarse input up to half a voxel beyond its outermost points).
+ *
+ * A table is valid only for the render that made it: every render replaces it. Where the
+ * histograms cannot be right, they are marked invalid (GetHistogramsValid(),
  * GetInvalidReason(), an empty table with field data "InvalidReason") and a warning names the
  * reason once: no OpenGL 4.3 / GL_ARB_shader_storage_buffer_object, blend modes other than
  * composite, ImageSampleDistance other than 1, the depth pass, volumetric depth peeling (ray
  * segments over several passes), cropping in multi-volume mode (VTK renders nothing),
- * multi-component scalars, NaN or infinite scalars. Multisampling is turned off for this
- * mapper's draw (it would run the ray caster more than once on edge pixels). Hardware
- * selection (picking) passes leave the histograms as they were.
+ * more than 8 clipping planes, a singular ROI matrix, an input that is missing, empty, of an
+ * unsupported type, multi-component or holds NaN or infinite values, a render VTK did not
+ * draw, an OpenGL error on the histogram buffer, and any of our shader hooks missing from
+ * VTK's final shader (each render checks the shader VTK compiled). A SampleDistance that is
+ * not a positive number is refused: nothing is drawn (VTK would march for minutes).
+ * Multisampling is turned off for this mapper's draw (it would run the ray caster more than
+ * once on edge pixels). Hardware selection (picking) passes leave the histograms as they were.
  *
  * AutoAdjustSampleDistances is off by default here (VTK's default is on), so that the
  * histograms do not depend on frame timing; set SampleDistance instead.
@@ -42,11 +51,14 @@
 #include "vtkCommand.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkMatrix4x4;
 class vtkMultiVolume;
+class vtkShaderProperty;
 class vtkTable;
 
 class DUALVISIBILITYRENDERING_EXPORT vtkDualVisibilityVolumeMapper
@@ -75,9 +87,10 @@ public:
 
   ///@{
   /**
-   * Number of bins of both histograms. Default 256.
+   * Number of bins of both histograms, 1 to 65536. Default 256. A value outside is refused
+   * with an error (the setting is kept).
    */
-  vtkSetClampMacro(NumberOfBins, int, 1, 65536);
+  void SetNumberOfBins(int bins);
   vtkGetMacro(NumberOfBins, int);
   ///@}
 
@@ -128,6 +141,8 @@ public:
   double GetLastReadBackSeconds() { return this->LastReadBackSeconds; }
   ///@}
 
+  /// Checks what VTK cannot be trusted with, then renders; the table is replaced every time.
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
   vtkMTimeType GetMTime() override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -137,6 +152,17 @@ protected:
 
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
   void RefreshMultiVolumeBounds(vtkMultiVolume* multi);
+
+  /// Why this render must not be drawn at all, or "".
+  std::string FindRefusal(vtkVolume* vol);
+  /// Why the histograms of the render about to be drawn cannot be right, or "".
+  std::string FindInvalidReason(vtkVolume* vol, bool multiMode, int inputs);
+  /// Binning and ROI uniforms; "" or why the histograms cannot be right.
+  std::string SetHistogramUniforms(vtkShaderProperty* property, int inputs);
+  /// The table and totals from the words read back from the histogram buffer.
+  void FillTable(const std::vector<std::uint32_t>& words, int inputs);
+  /// Marks the table invalid for @a reason, warns once.
+  void SetInvalid(const std::string& reason);
 
   bool ComputeHistograms = true;
   int NumberOfBins = 256;

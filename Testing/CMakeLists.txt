@@ -49,7 +49,8 @@ add_subdirectory(Benchmarks)
 # GPU tests: real OpenGL under Xvfb (ctest is run inside xvfb-run).
 add_executable(DualVisibilityRenderingTests
   Cxx/dualvisGPUScene.cxx
-  Cxx/TestDualVisibilityVolumeMapper.cxx)
+  Cxx/TestDualVisibilityVolumeMapper.cxx
+  Cxx/TestDualVisibilityMapperHardening.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore

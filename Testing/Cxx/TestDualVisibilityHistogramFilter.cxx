@@ -673,3 +673,37 @@ TEST(HistogramFilterBadInput, NaNValuesAreWarnedAboutAndNotCounted)
   filter->Update();
   EXPECT_NEAR(filter->GetTotalVisibility(0), filter->GetTotalAlpha(), 1e-6 * 1024);
 }
+
+// One +Inf voxel crashed the CPU reference (its bin index came from casting +inf to int);
+// -Inf and NaN are covered too. Samples touching them are transparent, as for NaN.
+TEST(HistogramFilterBadInput, InfiniteVoxelsAreNotCounted)
+{
+  for (float bad : { std::numeric_limits<float>::infinity(),
+         -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN() })
+  {
+    const int dims[3] = { 16, 16, 16 };
+    const double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 }, centre[3] = { 7.5, 7.5, 7.5 };
+    auto ball = MakeBallVolume(dims, spacing, origin, centre, 6, 100, 0);
+    vtkNew<vtkDualVisibilityHistogramFilter> filter;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(filter);
+    filter->SetFirstVolumeData(ball);
+    filter->SetVolumeProperty(0, MakeRampProperty(0, 100, 0.2));
+    const double position[3] = { 7.5, 7.5, 50 }, focal[3] = { 7.5, 7.5, 0 }, up[3] = { 0, 1, 0 };
+    filter->SetCamera(MakeCamera(position, focal, up, true, 8, 1, 100));
+    filter->SetImageSize(32, 32);
+    filter->EarlyRayTerminationOff();
+    filter->Update();
+    const double clean = filter->GetTotalVisibility(0);
+
+    auto* values = vtkFloatArray::SafeDownCast(ball->GetPointData()->GetScalars());
+    values->SetValue(7 + 16 * (7 + 16 * 7), bad); // one voxel in the middle of the ball
+    values->Modified();
+    filter->Update();
+    EXPECT_TRUE(messages->HasWarning("NaN or infinite")) << bad << "\n" << messages->Summary();
+    ASSERT_GT(filter->GetHistogramTable()->GetNumberOfRows(), 0) << bad;
+    EXPECT_TRUE(std::isfinite(ColumnSum(filter->GetHistogramTable(), "CT visibility"))) << bad;
+    EXPECT_GT(filter->GetTotalVisibility(0), 0.5 * clean) << bad;
+    EXPECT_NEAR(filter->GetTotalVisibility(0), filter->GetTotalAlpha(), 1e-6 * 1024) << bad;
+  }
+}

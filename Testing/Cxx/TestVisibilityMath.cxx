@@ -113,6 +113,10 @@ TEST(VisibilityMath, ScalarsOutsideTheRangeCountInTheEdgeBins)
   EXPECT_EQ(bins.Bin(5000.0), 3);
   EXPECT_EQ(bins.Bin(std::numeric_limits<double>::quiet_NaN()), 0);
   EXPECT_EQ(bins.Bin(std::numeric_limits<double>::infinity()), 3);
+  // Beyond int's range: compared before any conversion (a cast would be undefined).
+  EXPECT_EQ(bins.Bin(1e300), 3);
+  EXPECT_EQ(bins.Bin(-std::numeric_limits<double>::infinity()), 0);
+  EXPECT_EQ(HistogramBinning(0.0, 1e-300, 256).Bin(1.0), 255);
   EXPECT_EQ(bins.Bin(-std::numeric_limits<double>::infinity()), 0);
 }
 

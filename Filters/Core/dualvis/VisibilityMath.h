@@ -65,7 +65,9 @@ public:
     {
       return 0;
     }
-    return std::min(static_cast<int>(x), this->NumberOfBins - 1);
+    // Compared before the conversion: a double beyond int's range (or +inf) is undefined
+    // behaviour in static_cast<int>.
+    return x < this->NumberOfBins ? static_cast<int>(x) : this->NumberOfBins - 1;
   }
 
   double Center(int bin) const { return this->Low + (bin + 0.5) / this->Scale; }

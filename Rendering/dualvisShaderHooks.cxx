@@ -1,0 +1,144 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "dualvisShaderHooks.h"
+
+#include "vtkDualVisibilityAccumulate.h"
+#include "vtkDualVisibilityDeclarations.h"
+#include "vtkDualVisibilityPointBounds.h"
+#include "vtkDualVisibilityRayInit.h"
+
+#include <vtkShaderProperty.h>
+
+namespace dualvis
+{
+namespace
+{
+constexpr int MaximumInputs = 2;
+
+// VTK 9.2's text (vtkVolumeShaderComposer.h), read from the generated shader.
+// The line composited for every sample, once per input (ShadingSingleInput/MultipleInputs).
+const std::string CompositingLine =
+  "g_fragColor = (1.0f - g_fragColor.a) * g_srcColor + g_fragColor;";
+// Multi-volume mode: where input i's texture position is computed (k = i + 1) ...
+std::string TexturePositionStart(int input)
+{
+  return "texPos = (in_cellToPoint[" + std::to_string(input + 1) + "]";
+}
+// ... and the range test that follows it, the same for every input.
+const std::string TextureRangeTest = "if ((all(lessThanEqual(texPos, vec3(1.0))) &&\n"
+                                     "        all(greaterThanEqual(texPos, vec3(0.0)))))";
+
+const std::string SystemTag = "//VTK::System::Dec";
+const std::string MatricesTag = "//VTK::Matrices::Init";
+const std::string BoundsTest = "if (dvInsidePointBounds(texPos))";
+const std::string AccumulateMarker = "if (dvAccumulate != 0)";
+
+// Input i's point bounds in texture coordinates: in_cellToPoint maps [0, 1] over the point
+// bounds to texel coordinates (a scale and a shift per axis).
+std::string SelectInput(int input)
+{
+  const std::string k = std::to_string(input + 1);
+  return "g_dvVolume = " + std::to_string(input) + "; g_dvTexelMin = in_cellToPoint[" + k +
+    "][3].xyz;\n      g_dvTexelMax = g_dvTexelMin + vec3(in_cellToPoint[" + k +
+    "][0][0], in_cellToPoint[" + k + "][1][1], in_cellToPoint[" + k + "][2][2]);\n      ";
+}
+
+std::size_t Count(const std::string& text, const std::string& what)
+{
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+  {
+    ++n;
+  }
+  return n;
+}
+} // namespace
+
+void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& layout)
+{
+  std::string declarations = SystemTag + "\n";
+  if (layout.Histograms)
+  {
+    // The extension must follow #version directly, before any declaration.
+    declarations += "#extension GL_ARB_shader_storage_buffer_object : require\n";
+    declarations += vtkDualVisibilityDeclarations;
+  }
+  declarations += vtkDualVisibilityPointBounds;
+  property->AddFragmentShaderReplacement(SystemTag, false, declarations, false);
+  if (layout.Histograms)
+  {
+    property->AddFragmentShaderReplacement(MatricesTag, false, vtkDualVisibilityRayInit, false);
+    property->AddFragmentShaderReplacement(
+      CompositingLine, false, std::string(vtkDualVisibilityAccumulate) + CompositingLine, true);
+  }
+  if (layout.MultiVolume)
+  {
+    for (int i = 0; i < layout.Inputs; ++i)
+    {
+      property->AddFragmentShaderReplacement(
+        TexturePositionStart(i), false, SelectInput(i) + TexturePositionStart(i), false);
+    }
+    property->AddFragmentShaderReplacement(TextureRangeTest, false, BoundsTest, true);
+  }
+}
+
+void ShaderHooks::Remove(vtkShaderProperty* property)
+{
+  property->ClearFragmentShaderReplacement(SystemTag, false);
+  property->ClearFragmentShaderReplacement(MatricesTag, false);
+  property->ClearFragmentShaderReplacement(CompositingLine, false);
+  property->ClearFragmentShaderReplacement(TextureRangeTest, false);
+  for (int i = 0; i < MaximumInputs; ++i)
+  {
+    property->ClearFragmentShaderReplacement(TexturePositionStart(i), false);
+  }
+}
+
+bool ShaderHooks::IsRayCastShader(const std::string& source)
+{
+  return source.find("castRay") != std::string::npos &&
+    source.find("in_volume") != std::string::npos;
+}
+
+std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayout& layout)
+{
+  const std::size_t inputs = static_cast<std::size_t>(layout.Inputs);
+  if (source.find("bool dvInsidePointBounds(") == std::string::npos ||
+    (layout.Histograms && source.find("buffer DualVisibilityHistograms") == std::string::npos))
+  {
+    return "the declarations hook (" + SystemTag + ") is not in VTK's ray-cast shader";
+  }
+  if (layout.Histograms)
+  {
+    if (source.find("g_dvTexToBox = dvWorldToBox") == std::string::npos)
+    {
+      return "the ray-start hook (" + MatricesTag + ") is not in VTK's ray-cast shader";
+    }
+    const std::size_t accumulations = Count(source, AccumulateMarker);
+    if (accumulations != inputs)
+    {
+      return "the compositing hook (VTK's line '" + CompositingLine + "') was found " +
+        std::to_string(accumulations) + " times in VTK's ray-cast shader, expected " +
+        std::to_string(inputs);
+    }
+  }
+  if (layout.MultiVolume)
+  {
+    for (int i = 0; i < layout.Inputs; ++i)
+    {
+      if (source.find("g_dvVolume = " + std::to_string(i) + "; g_dvTexelMin") == std::string::npos)
+      {
+        return "the input hook of input " + std::to_string(i) + " (VTK's '" +
+          TexturePositionStart(i) + "') is not in VTK's ray-cast shader";
+      }
+    }
+    if (Count(source, BoundsTest) != inputs)
+    {
+      return "the point-bounds hook (VTK's texture range test) is not in VTK's ray-cast shader "
+             "for every input";
+    }
+  }
+  return "";
+}
+
+} // namespace dualvis

@@ -1,0 +1,53 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Private to DualVisibility::Rendering: the GLSL that vtkDualVisibilityVolumeMapper adds to
+// VTK 9.2's ray-cast fragment shader, and the check that every piece landed. The hooks match
+// lines of VTK's generated shader; a VTK whose text differs must give invalid histograms
+// naming the hook, never zeros reported as valid.
+#ifndef dualvisShaderHooks_h
+#define dualvisShaderHooks_h
+
+#include <string>
+
+class vtkShaderProperty;
+
+namespace dualvis
+{
+
+/// What the hooks are installed for.
+struct ShaderHookLayout
+{
+  int Inputs = 1;           ///< volumes composited per sample (1 or 2)
+  bool MultiVolume = false; ///< VTK's multi-volume shader (vtkMultiVolume with 2 inputs)
+  bool Histograms = false;  ///< accumulate visibility (needs shader storage buffers)
+
+  bool operator==(const ShaderHookLayout& o) const
+  {
+    return this->Inputs == o.Inputs && this->MultiVolume == o.MultiVolume &&
+      this->Histograms == o.Histograms;
+  }
+  bool operator!=(const ShaderHookLayout& o) const { return !(*this == o); }
+};
+
+class ShaderHooks
+{
+public:
+  /// Adds our replacements to @a property (post-substitution, so they see VTK's own code):
+  /// always, in multi-volume mode, each input kept inside its point bounds; with histograms,
+  /// the buffer declaration, the ROI frame at ray start and the accumulation before VTK's
+  /// compositing line.
+  static void Install(vtkShaderProperty* property, const ShaderHookLayout& layout);
+  static void Remove(vtkShaderProperty* property);
+
+  /// "" when every hook of @a layout is in the final fragment shader @a source; otherwise
+  /// which hook is missing (for the invalid reason).
+  static std::string Verify(const std::string& source, const ShaderHookLayout& layout);
+
+  /// True when @a source is a ray-cast fragment shader (one that Verify can judge).
+  static bool IsRayCastShader(const std::string& source);
+};
+
+} // namespace dualvis
+
+#endif
