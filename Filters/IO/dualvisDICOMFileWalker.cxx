@@ -40,22 +40,24 @@ FileSurvey SurveyFiles(
   for (std::size_t i = 0; i < files.size(); ++i)
   {
     SliceHeader h;
-    const std::string why = ReadSliceHeader(files[i], h);
-    if (why.empty())
+    const HeaderStatus status = ReadSliceHeader(files[i], h);
+    switch (status.Kind)
     {
-      survey.Images.push_back(std::move(h));
-    }
-    else if (LooksLikeDICOM(files[i]))
-    {
-      // It says it is DICOM and cannot be read: a slice of the series may be lost.
-      survey.Error = "'" + files[i] +
-        "' starts like a DICOM file but its header cannot be read: " + why +
-        "; the file is truncated or damaged (remove it to read the others)";
-      return survey;
-    }
-    else
-    {
-      survey.Skipped.push_back("'" + files[i] + "': " + why);
+      case FileKind::Image:
+        survey.Images.push_back(std::move(h));
+        break;
+      case FileKind::NotDICOM:
+      case FileKind::NonImageObject:
+        survey.Skipped.push_back({ files[i], status.Why });
+        break;
+      case FileKind::Unreadable:
+        survey.Error = "'" + files[i] + "': " + status.Why;
+        return survey;
+      case FileKind::Damaged:
+        // It is DICOM and cannot be read: a slice of the series may be lost.
+        survey.Error = "'" + files[i] + "' cannot be used: " + status.Why +
+          "; it is truncated or damaged (remove it to read the others)";
+        return survey;
     }
     if (progress && i % 16 == 0)
     {
@@ -63,6 +65,40 @@ FileSurvey SurveyFiles(
     }
   }
   return survey;
+}
+
+std::string DescribeSkippedFiles(const std::vector<SkippedFile>& skipped)
+{
+  // Reasons in the order they first came.
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  for (const SkippedFile& file : skipped)
+  {
+    auto it = std::find_if(groups.begin(), groups.end(),
+      [&file](const std::pair<std::string, std::vector<std::string>>& g)
+      { return g.first == file.Why; });
+    if (it == groups.end())
+    {
+      groups.emplace_back(file.Why, std::vector<std::string>());
+      it = groups.end() - 1;
+    }
+    it->second.push_back(file.Path);
+  }
+  constexpr std::size_t shown = 3;
+  std::ostringstream text;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+  {
+    const std::vector<std::string>& paths = groups[g].second;
+    text << (g ? "; " : "") << groups[g].first << ":";
+    for (std::size_t k = 0; k < std::min(paths.size(), shown); ++k)
+    {
+      text << (k ? ", '" : " '") << paths[k] << "'";
+    }
+    if (paths.size() > shown)
+    {
+      text << " and " << paths.size() - shown << " more";
+    }
+  }
+  return text.str();
 }
 
 std::string SkippedFilesWarning(const FileSurvey& survey, const std::string& where)
@@ -73,7 +109,7 @@ std::string SkippedFilesWarning(const FileSurvey& survey, const std::string& whe
   }
   std::ostringstream w;
   w << "skipped " << survey.Skipped.size() << " file(s) in " << where
-    << " that are not DICOM images; the first: " << survey.Skipped.front();
+    << " that are not slices of an image series: " << DescribeSkippedFiles(survey.Skipped);
   return w.str();
 }
 

@@ -21,21 +21,38 @@ namespace dicom
 /// be listed, "" otherwise.
 std::vector<std::string> ListFiles(const std::string& folder, std::string& error);
 
+/// A file that is not a slice of an image series, and why.
+struct SkippedFile
+{
+  std::string Path;
+  std::string Why; ///< "RT Structure Set (RTSTRUCT), not an image", "not a DICOM file (...)"
+};
+
 /// What the files given to a reader turned out to be.
 struct FileSurvey
 {
   std::vector<SliceHeader> Images;  ///< DICOM images, in the order of the files
-  std::vector<std::string> Skipped; ///< "'path': why" for each file that is not a DICOM image
-  std::string Error; ///< "" or why the read must stop (a file that is DICOM but damaged)
+  std::vector<SkippedFile> Skipped; ///< not DICOM, or DICOM objects that are not images
+  /// "" or why the read must stop, naming the file: one that is missing or cannot be opened,
+  /// or one that is DICOM but truncated or damaged (it may be a lost slice).
+  std::string Error;
 };
 
-/// Reads the header of each of @a files. @a progress (may be empty) is called now and then with
-/// the number of files done.
+/// Reads the header of each of @a files (ReadSliceHeader) and sorts them: images; files to
+/// skip (FileKind NotDICOM and NonImageObject: an RT Structure Set, a segmentation, a report,
+/// a presentation state ... beside the slices is the usual export, not an error); the first
+/// file that is Unreadable or Damaged ends the survey with Error. @a progress (may be empty)
+/// is called now and then with the number of files done.
 FileSurvey SurveyFiles(
   const std::vector<std::string>& files, const std::function<void(std::size_t)>& progress);
 
-/// One warning line for the files a survey skipped ("" if none), @a where naming the files'
-/// origin ("the folder '...'").
+/// The skipped files on one line, grouped by reason, at most three names a reason ("RT
+/// Structure Set (RTSTRUCT), not an image: '/a/RS.dcm'; not a DICOM file (...): '/a/x.txt'
+/// and 2 more"). "" if none.
+std::string DescribeSkippedFiles(const std::vector<SkippedFile>& skipped);
+
+/// The one warning for all the files a survey skipped ("" if none), @a where naming the
+/// files' origin ("the folder '...'").
 std::string SkippedFilesWarning(const FileSurvey& survey, const std::string& where);
 
 } // namespace dicom

@@ -18,12 +18,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 namespace dualvis
@@ -303,15 +306,152 @@ bool LooksLikeDICOM(const std::string& path)
   return in.gcount() == 132 && std::memcmp(magic + 128, "DICM", 4) == 0;
 }
 
-std::string ReadSliceHeader(const std::string& path, SliceHeader& h)
+std::string NonImageObjectName(const std::string& sopClassUID, const std::string& modality)
+{
+  // Storage SOP classes (PS3.4 B.5) of objects that hold no slice of an image series. Some
+  // (Segmentation) have pixel data, but not a slice's: they must be told before the pixel
+  // module is checked.
+  struct Entry
+  {
+    const char* UID; // the class, or a prefix ending in '.' for a family
+    const char* Name;
+  };
+  static const Entry classes[] = {
+    { "1.2.840.10008.5.1.4.1.1.481.3", "RT Structure Set" },
+    { "1.2.840.10008.5.1.4.1.1.481.4", "RT Beams Treatment Record" },
+    { "1.2.840.10008.5.1.4.1.1.481.5", "RT Plan" },
+    { "1.2.840.10008.5.1.4.1.1.481.6", "RT Brachy Treatment Record" },
+    { "1.2.840.10008.5.1.4.1.1.481.7", "RT Treatment Summary Record" },
+    { "1.2.840.10008.5.1.4.1.1.481.8", "RT Ion Plan" },
+    { "1.2.840.10008.5.1.4.1.1.481.9", "RT Ion Beams Treatment Record" },
+    { "1.2.840.10008.5.1.4.1.1.66.4", "Segmentation" },
+    { "1.2.840.10008.5.1.4.1.1.66.5", "Surface Segmentation" },
+    { "1.2.840.10008.5.1.4.1.1.66.1", "Spatial Registration" },
+    { "1.2.840.10008.5.1.4.1.1.66.2", "Spatial Fiducials" },
+    { "1.2.840.10008.5.1.4.1.1.66.3", "Deformable Spatial Registration" },
+    { "1.2.840.10008.5.1.4.1.1.66", "Raw Data" },
+    { "1.2.840.10008.5.1.4.1.1.67", "Real World Value Mapping" },
+    { "1.2.840.10008.5.1.4.1.1.88.59", "Key Object Selection" },
+    { "1.2.840.10008.5.1.4.1.1.88.", "Structured Report" },
+    { "1.2.840.10008.5.1.4.1.1.11.", "Presentation State" },
+    { "1.2.840.10008.5.1.4.1.1.104.", "Encapsulated Document" },
+    { "1.2.840.10008.5.1.4.1.1.9.", "Waveform" },
+  };
+  for (const Entry& entry : classes)
+  {
+    const std::string uid = entry.UID;
+    const bool family = uid.back() == '.';
+    if (family ? sopClassUID.compare(0, uid.size(), uid) == 0 : sopClassUID == uid)
+    {
+      return std::string(entry.Name) + (modality.empty() ? "" : " (" + modality + ")");
+    }
+  }
+  // Modalities of the same objects, for files whose SOP class is private or missing.
+  static const std::set<std::string> modalities = { "RTSTRUCT", "RTPLAN", "RTRECORD", "SEG", "SR",
+    "PR", "KO", "REG", "FID", "DOC", "RWV", "PLAN", "ECG", "HD", "AU" };
+  if (modalities.count(modality))
+  {
+    return "a " + modality + " object";
+  }
+  return std::string();
+}
+
+namespace
+{
+// SOP classes of images whose files must have pixel data: without it, a slice was lost.
+bool IsImageSOPClass(const std::string& uid, const std::string& modality)
+{
+  static const std::set<std::string> images = {
+    "1.2.840.10008.5.1.4.1.1.2",     // CT Image
+    "1.2.840.10008.5.1.4.1.1.2.1",   // Enhanced CT Image
+    "1.2.840.10008.5.1.4.1.1.2.2",   // Legacy Converted Enhanced CT Image
+    "1.2.840.10008.5.1.4.1.1.128",   // PET Image
+    "1.2.840.10008.5.1.4.1.1.128.1", // Legacy Converted Enhanced PET Image
+    "1.2.840.10008.5.1.4.1.1.130",   // Enhanced PET Image
+    "1.2.840.10008.5.1.4.1.1.4",     // MR Image
+    "1.2.840.10008.5.1.4.1.1.4.1",   // Enhanced MR Image
+    "1.2.840.10008.5.1.4.1.1.20",    // NM Image
+    "1.2.840.10008.5.1.4.1.1.7",     // Secondary Capture Image
+  };
+  return images.count(uid) || modality == "CT" || modality == "PT" || modality == "MR" ||
+    modality == "NM";
+}
+
+HeaderStatus Status(FileKind kind, const std::string& why)
+{
+  HeaderStatus status;
+  status.Kind = kind;
+  status.Why = why;
+  return status;
+}
+
+// A rescale value: @a absent (1 for the slope, 0 for the intercept) where the tag is absent.
+// A value that is present but not a finite number, or a slope of 0, would give a silently
+// wrong slice (0 x stored + intercept everywhere, or a NaN taken as 1): @a error gets why,
+// naming @a tag and @a path, unless it already holds an earlier reason.
+double RescaleValue(const std::string& text, const char* tag, double absent, bool isSlope,
+  const std::string& path, std::string& error)
+{
+  if (text.empty())
+  {
+    return absent;
+  }
+  const double value = ParseDecimalString(text);
+  std::string why;
+  if (std::isnan(value))
+  {
+    why = std::string(tag) + " is not a finite number ('" + text + "') in " + path;
+  }
+  else if (isSlope && value == 0.0)
+  {
+    why = std::string(tag) + " is 0 in " + path +
+      ": every pixel of the slice would read as the intercept";
+  }
+  if (error.empty())
+  {
+    error = why;
+  }
+  return value;
+}
+} // namespace
+
+HeaderStatus ReadSliceHeader(const std::string& path, SliceHeader& h)
 {
   h = SliceHeader();
   h.FileName = path;
-  const std::string structure = CheckFileStructure(path).Error;
-  if (!structure.empty())
+  std::error_code ec;
+  const std::filesystem::file_status fileStatus = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(fileStatus))
   {
-    return LooksLikeDICOM(path) ? "the DICOM file is " + structure
-                                : "not a DICOM file (" + structure + ")";
+    return Status(FileKind::Unreadable, "the file does not exist");
+  }
+  if (std::filesystem::is_directory(fileStatus))
+  {
+    return Status(FileKind::Unreadable, "a folder, not a file");
+  }
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+    {
+      return Status(FileKind::Unreadable,
+        std::string("the file cannot be opened (") + std::strerror(errno) + ")");
+    }
+  }
+  const FileStructure structure = CheckFileStructure(path);
+  if (!structure.Error.empty())
+  {
+    if (!LooksLikeDICOM(path))
+    {
+      return Status(FileKind::NotDICOM, "not a DICOM file (" + structure.Error + ")");
+    }
+    // A damaged object that the file meta information says is no image loses no slice.
+    const std::string object = NonImageObjectName(structure.MediaStorageSOPClassUID, "");
+    if (!object.empty())
+    {
+      return Status(
+        FileKind::NonImageObject, object + ", not an image (and " + structure.Error + ")");
+    }
+    return Status(FileKind::Damaged, "the DICOM file is " + structure.Error);
   }
   CaptureGDCMMessages capture;
   gdcm::Reader reader;
@@ -319,14 +459,11 @@ std::string ReadSliceHeader(const std::string& path, SliceHeader& h)
   const gdcm::Tag pixelData(0x7fe0, 0x0010);
   if (!reader.ReadUpToTag(pixelData, std::set<gdcm::Tag>{ pixelData }))
   {
-    if (LooksLikeDICOM(path))
-    {
-      const std::string why = capture.First();
-      return "the DICOM header does not parse" +
-        (why.empty() ? std::string() : " (GDCM: " + why + ")");
-    }
     const std::string why = capture.First();
-    return "not a DICOM file" + (why.empty() ? std::string() : " (GDCM: " + why + ")");
+    const std::string gdcmSays = why.empty() ? std::string() : " (GDCM: " + why + ")";
+    return LooksLikeDICOM(path)
+      ? Status(FileKind::Damaged, "the DICOM header does not parse" + gdcmSays)
+      : Status(FileKind::NotDICOM, "not a DICOM file" + gdcmSays);
   }
   const gdcm::File& file = reader.GetFile();
   const gdcm::DataSet& ds = file.GetDataSet();
@@ -337,6 +474,13 @@ std::string ReadSliceHeader(const std::string& path, SliceHeader& h)
   h.TransferSyntaxUID = ts ? ts : "";
   h.SOPClassUID = Text(filter, ds, gdcm::Tag(0x0008, 0x0016));
   h.Modality = Text(filter, ds, gdcm::Tag(0x0008, 0x0060));
+  const std::string sopClass =
+    h.SOPClassUID.empty() ? structure.MediaStorageSOPClassUID : h.SOPClassUID;
+  const std::string object = NonImageObjectName(sopClass, h.Modality);
+  if (!object.empty())
+  {
+    return Status(FileKind::NonImageObject, object + ", not an image");
+  }
   h.StudyInstanceUID = Text(filter, ds, gdcm::Tag(0x0020, 0x000d));
   h.SeriesInstanceUID = Text(filter, ds, gdcm::Tag(0x0020, 0x000e));
   h.FrameOfReferenceUID = Text(filter, ds, gdcm::Tag(0x0020, 0x0052));
@@ -357,42 +501,57 @@ std::string ReadSliceHeader(const std::string& path, SliceHeader& h)
   h.HasPixelSpacing = Numbers(Text(filter, ds, gdcm::Tag(0x0028, 0x0030)), h.PixelSpacing, 2);
   const double thickness = ParseDecimalString(Text(filter, ds, gdcm::Tag(0x0018, 0x0050)));
   h.SliceThickness = std::isnan(thickness) ? 0.0 : thickness;
-  const double slope = ParseDecimalString(Text(filter, ds, gdcm::Tag(0x0028, 0x1053)));
-  const double intercept = ParseDecimalString(Text(filter, ds, gdcm::Tag(0x0028, 0x1052)));
-  h.RescaleSlope = std::isnan(slope) ? 1.0 : slope;
-  h.RescaleIntercept = std::isnan(intercept) ? 0.0 : intercept;
+  h.RescaleSlope = RescaleValue(Text(filter, ds, gdcm::Tag(0x0028, 0x1053)),
+    "RescaleSlope (0028,1053)", 1.0, true, path, h.RescaleError);
+  h.RescaleIntercept = RescaleValue(Text(filter, ds, gdcm::Tag(0x0028, 0x1052)),
+    "RescaleIntercept (0028,1052)", 0.0, false, path, h.RescaleError);
   ReadPETTags(filter, ds, h.PET);
 
-  if (h.Rows <= 0 || h.Columns <= 0)
+  // Deflated datasets are not walked, so only Rows and Columns tell an image there.
+  const bool deflated = structure.TransferSyntaxUID == "1.2.840.10008.1.2.1.99";
+  if (h.Rows <= 0 || h.Columns <= 0 || (!deflated && !structure.HasPixelData))
   {
-    return "no Rows (0028,0010) / Columns (0028,0011): not an image";
+    const std::string what = " (SOP class " + (sopClass.empty() ? "none" : sopClass) +
+      ", Modality " + (h.Modality.empty() ? std::string("none") : h.Modality) + ")";
+    if (IsImageSOPClass(sopClass, h.Modality))
+    {
+      return Status(FileKind::Damaged,
+        "the DICOM file is incomplete: an image" + what +
+          " without pixel data (Rows (0028,0010), Columns (0028,0011) or Pixel Data "
+          "(7FE0,0010) missing)");
+    }
+    return Status(FileKind::NonImageObject, "an object without pixel data" + what);
   }
   // The image pixel module, checked before GDCM decodes with it (it asserts on nonsense).
   const std::string damaged = "the DICOM file is damaged or incomplete: ";
   if (h.BitsAllocated != 8 && h.BitsAllocated != 16 && h.BitsAllocated != 32 &&
     h.BitsAllocated != 64)
   {
-    return damaged + "BitsAllocated (0028,0100) is " + std::to_string(h.BitsAllocated) +
-      " (8, 16, 32 or 64 expected)";
+    return Status(FileKind::Damaged,
+      damaged + "BitsAllocated (0028,0100) is " + std::to_string(h.BitsAllocated) +
+        " (8, 16, 32 or 64 expected)");
   }
   if (h.BitsStored < 1 || h.BitsStored > h.BitsAllocated)
   {
-    return damaged + "BitsStored (0028,0101) is " + std::to_string(h.BitsStored) + " for " +
-      std::to_string(h.BitsAllocated) + " bits allocated";
+    return Status(FileKind::Damaged,
+      damaged + "BitsStored (0028,0101) is " + std::to_string(h.BitsStored) + " for " +
+        std::to_string(h.BitsAllocated) + " bits allocated");
   }
   if (h.HighBit < h.BitsStored - 1 || h.HighBit >= h.BitsAllocated)
   {
-    return damaged + "HighBit (0028,0102) is " + std::to_string(h.HighBit);
+    return Status(
+      FileKind::Damaged, damaged + "HighBit (0028,0102) is " + std::to_string(h.HighBit));
   }
   if (h.PixelRepresentation != 0 && h.PixelRepresentation != 1)
   {
-    return damaged + "PixelRepresentation (0028,0103) is " + std::to_string(h.PixelRepresentation);
+    return Status(FileKind::Damaged,
+      damaged + "PixelRepresentation (0028,0103) is " + std::to_string(h.PixelRepresentation));
   }
   if (h.Rows > 65535 || h.Columns > 65535)
   {
-    return damaged + "Rows or Columns over 65535";
+    return Status(FileKind::Damaged, damaged + "Rows or Columns over 65535");
   }
-  return std::string();
+  return HeaderStatus();
 }
 
 std::string ReadSlicePixels(const SliceHeader& h, float* out)
@@ -461,7 +620,16 @@ std::string ReadSlicePixels(const SliceHeader& h, float* out)
     return "cannot decode the pixel data of '" + h.FileName + "' (transfer syntax " +
       h.TransferSyntaxUID + "): truncated or damaged" + gdcmSays();
   }
+  if (!h.RescaleError.empty())
+  {
+    return h.RescaleError;
+  }
   const double a = h.RescaleSlope, b = h.RescaleIntercept;
+  if (!std::isfinite(a) || a == 0.0 || !std::isfinite(b))
+  {
+    return "'" + h.FileName + "': RescaleSlope (0028,1053) " + std::to_string(a) +
+      " or RescaleIntercept (0028,1052) " + std::to_string(b) + " cannot be used";
+  }
   switch (format.GetScalarType())
   {
     case gdcm::PixelFormat::UINT8:

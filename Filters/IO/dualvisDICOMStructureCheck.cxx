@@ -72,14 +72,14 @@ public:
         }
         metaEnd = this->Position + groupLength;
       }
-      else if (element == 0x0010)
+      else if (element == 0x0010 || element == 0x0002)
       {
         std::string value(length, '\0');
         if (!this->Read(&value[0], length))
         {
           return this->Truncated();
         }
-        syntax = TrimDICOMValue(value);
+        (element == 0x0010 ? syntax : this->MediaStorageSOPClassUID) = TrimDICOMValue(value);
       }
       else if (!this->Skip(length))
       {
@@ -127,6 +127,8 @@ public:
   /// Encapsulated pixel data: file offset and length of each fragment (the first item, the
   /// basic offset table, left out).
   std::vector<std::pair<uint64_t, uint32_t>> Fragments;
+  std::string MediaStorageSOPClassUID; // (0002,0002)
+  bool HasPixelData() const { return this->SawPixels; }
 
 private:
   std::string Truncated()
@@ -360,6 +362,8 @@ FileStructure CheckFileStructure(const std::string& path)
   StructureCheck check(path);
   result.Error = check.Run(result.TransferSyntaxUID);
   result.Fragments = std::move(check.Fragments);
+  result.MediaStorageSOPClassUID = check.MediaStorageSOPClassUID;
+  result.HasPixelData = check.HasPixelData();
   return result;
 }
 

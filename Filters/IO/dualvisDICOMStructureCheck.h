@@ -20,7 +20,10 @@ struct FileStructure
   /// "" when the file holds everything it announces; else what is wrong ("no DICOM preamble
   /// ('DICM' at byte 128)", "truncated: ...", "damaged: ..."), without the file's name.
   std::string Error;
-  std::string TransferSyntaxUID; ///< (0002,0010), "" where the walk did not get that far
+  std::string TransferSyntaxUID;       ///< (0002,0010), "" where the walk did not get that far
+  std::string MediaStorageSOPClassUID; ///< (0002,0002), "" where absent or not reached
+  /// Pixel Data (7FE0,0010) at the top level (where the walk got that far: not when deflated).
+  bool HasPixelData = false;
   /// Encapsulated pixel data: file offset and length of each fragment of the first frame
   /// onwards (the basic offset table left out); empty for native pixel data.
   std::vector<std::pair<uint64_t, uint32_t>> Fragments;

@@ -77,9 +77,12 @@ struct SUVResult
   bool Valid = false;
   double Factor = std::numeric_limits<double>::quiet_NaN(); ///< SUV = Factor * pixel value
   std::string Error;
-  std::string Warning;          ///< what was assumed or looks wrong, "" if nothing
-  std::string Units;            ///< "g/ml" or "cm2/ml"
-  std::string ScanTimeSource;   ///< "SeriesTime", "AcquisitionTime", "user", or "" (ADMIN)
+  std::string Warning; ///< what was assumed or looks wrong, "" if nothing
+  std::string Units;   ///< "g/ml" or "cm2/ml"
+  /// Where t0 came from: "SeriesTime", "AcquisitionTime", "user" (PETOverrides::ScanDateTime),
+  /// "Philips (7053,1000)" (Units CNTS read with Philips' private SUV scale factor, which has
+  /// the decay built in: no t0 is used), or "" (DecayCorrection ADMIN, or Units GML).
+  std::string ScanTimeSource;
   double DecayTime = 0.0;       ///< s between injection and t0 (0 for ADMIN)
   double DecayedDose = 0.0;     ///< Bq at t0
   double NormalizingMass = 0.0; ///< g (or cm^2 for BSA) in the numerator

@@ -18,7 +18,7 @@ double Dot(const double a[3], const double b[3])
 } // namespace
 
 SeriesGeometry ComputeSeriesGeometry(
-  const std::vector<SliceHeader>& slices, double relativeGapTolerance)
+  const std::vector<SliceHeader>& slices, double positionTolerance)
 {
   SeriesGeometry g;
   if (slices.empty())
@@ -202,14 +202,23 @@ SeriesGeometry ComputeSeriesGeometry(
     const double uniform = g.Positions.front() + static_cast<double>(k) * g.GapMean;
     g.MaxPositionDeviation = std::max(g.MaxPositionDeviation, std::abs(g.Positions[k] - uniform));
   }
-  if (g.GapMax - g.GapMin > relativeGapTolerance * g.GapMean)
+  // What matters is where the slices end up: the volume puts slice k at k x the mean gap,
+  // so the warning waits until some slice lands more than positionTolerance x the mean gap
+  // from its recorded position, not for gaps that merely differ. A whole-body PET is
+  // reconstructed bed position by bed position, and each bed's first plane position is
+  // written to 0.1 mm: STS_001's gaps are exactly 3.27 mm within a bed and 3.19 or 3.29 mm
+  // at the five bed boundaries (3 % of the gap), which leaves every slice within 0.04 mm
+  // (1.2 % of a gap, under a hundredth of a PET voxel's 4.7 mm) of the uniform grid. That is
+  // normal and not worth a message on every load; the figures stay in the field data.
+  if (g.MaxPositionDeviation > positionTolerance * g.GapMean)
   {
     std::ostringstream w;
     w << "uneven slice spacing: gaps between slice positions range from " << g.GapMin << " to "
       << g.GapMax << " mm; the volume uses the mean gap " << g.GapMean
-      << " mm, so slices are placed up to " << g.MaxPositionDeviation
-      << " mm from their recorded positions (field data SliceGapMin, SliceGapMax, "
-         "SlicePositions)";
+      << " mm, so slices are placed up to " << g.MaxPositionDeviation << " mm ("
+      << 100.0 * g.MaxPositionDeviation / g.GapMean
+      << " % of the mean gap) from their recorded positions (field data SliceGapMin, "
+         "SliceGapMax, SlicePositionMaxDeviation, SlicePositions)";
     g.Warning = w.str();
   }
   return g;

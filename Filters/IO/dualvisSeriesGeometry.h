@@ -32,10 +32,11 @@ struct SeriesGeometry
 
 /// Sorts @a slices along the slice normal (row x column direction) and works out the volume.
 /// Refuses (Error) differing sizes or orientations, slices off the normal (gantry tilt),
-/// duplicate positions and gaps over 1.5 x the median (missing slices). Gaps that differ by
-/// more than @a relativeGapTolerance x the mean gap give a Warning; the volume uses the mean.
+/// duplicate positions and gaps over 1.5 x the median (missing slices). The volume uses the
+/// mean gap; where that places a slice more than @a positionTolerance x the mean gap from its
+/// recorded position (MaxPositionDeviation), Warning says so. Gap figures are filled either way.
 SeriesGeometry ComputeSeriesGeometry(
-  const std::vector<SliceHeader>& slices, double relativeGapTolerance);
+  const std::vector<SliceHeader>& slices, double positionTolerance);
 
 } // namespace dicom
 } // namespace dualvis

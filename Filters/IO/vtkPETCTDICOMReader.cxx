@@ -185,15 +185,16 @@ int vtkPETCTDICOMReader::CanReadFile(const char* path)
     const std::size_t tries = std::min<std::size_t>(files.size(), 32);
     for (std::size_t i = 0; i < tries; ++i)
     {
-      if (dualvis::dicom::ReadSliceHeader(files[i], header).empty())
+      if (dualvis::dicom::ReadSliceHeader(files[i], header).IsImage())
       {
         return 1;
       }
     }
     return 0;
   }
-  return fs::is_regular_file(path, ec) && dualvis::dicom::ReadSliceHeader(path, header).empty() ? 1
-                                                                                                : 0;
+  return fs::is_regular_file(path, ec) && dualvis::dicom::ReadSliceHeader(path, header).IsImage()
+    ? 1
+    : 0;
 }
 
 bool vtkPETCTDICOMReader::Scan()
@@ -267,10 +268,12 @@ bool vtkPETCTDICOMReader::Scan()
   SliceHeader preferred;
   if (!preferredFile.empty())
   {
-    const std::string why = dualvis::dicom::ReadSliceHeader(preferredFile, preferred);
-    if (!why.empty())
+    const dualvis::dicom::HeaderStatus status =
+      dualvis::dicom::ReadSliceHeader(preferredFile, preferred);
+    if (!status.IsImage())
     {
-      in.ScanError = "'" + preferredFile + "' is not a DICOM image this reader can read: " + why;
+      in.ScanError =
+        "'" + preferredFile + "' is not a DICOM image this reader can read: " + status.Why;
       return false;
     }
   }
@@ -287,8 +290,8 @@ bool vtkPETCTDICOMReader::Scan()
   if (headers.empty())
   {
     in.ScanError = "no DICOM image files in " + where + " (" +
-      std::to_string(survey.Skipped.size()) + " skipped; the first: " + survey.Skipped.front() +
-      ")";
+      std::to_string(survey.Skipped.size()) +
+      " skipped: " + dualvis::dicom::DescribeSkippedFiles(survey.Skipped) + ")";
     return false;
   }
   const std::string skippedWarning = dualvis::dicom::SkippedFilesWarning(survey, where);
@@ -370,6 +373,13 @@ bool vtkPETCTDICOMReader::Scan()
       in.ScanError = "'" + h.FileName + "' has " + std::to_string(h.SamplesPerPixel) +
         " samples per pixel (" + h.PhotometricInterpretation +
         "): only grey-scale images are supported";
+      return false;
+    }
+    if (!h.RescaleError.empty())
+    {
+      // A slope of 0 or a value that is not a number: the slice would be silently wrong.
+      in.ScanError =
+        "series " + Describe(*chosen) + ": " + h.RescaleError + "; the series is not read";
       return false;
     }
     if (h.Modality != first.Modality)

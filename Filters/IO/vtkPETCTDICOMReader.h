@@ -8,8 +8,16 @@
  *
  * - Files: an explicit list (SetFileNames), or one file (SetFileName: the series that file
  *   belongs to, from every file in its folder), or a folder (SetDirectoryName, or a folder
- *   given to SetFileName). Subfolders are not searched. Files that are not DICOM images are
- *   skipped with a warning that names them.
+ *   given to SetFileName). Subfolders are not searched. A file in the list that does not
+ *   exist, cannot be opened or is a folder is an error that names it.
+ * - Skipped, with one warning that lists them by kind: files that are not DICOM (no "DICM" at
+ *   byte 128), and DICOM objects that are no slice of an image series, told by their
+ *   SOPClassUID (or the file meta information's MediaStorageSOPClassUID), their Modality, or
+ *   having no pixel data: RT Structure Sets, RT plans and records, segmentations (SEG, even
+ *   with pixel data), structured reports and key objects, presentation states, registrations,
+ *   encapsulated documents, waveforms. A PET folder exported with its RTSTRUCT reads as the PET.
+ *   A file whose SOP class or Modality is an image's (CT, PET, MR, NM, secondary capture) but
+ *   that has no pixel data is an error: it would be a lost slice.
  * - Series: a folder may hold several series. SeriesInstanceUID picks one; without it (and
  *   without a file to pick by) the series with the most slices is read, with a warning that
  *   lists all of them; a tie for the most slices is an error.
@@ -26,15 +34,19 @@
  * - Damaged files: every file is walked element by element before GDCM parses it (Debian's
  *   GDCM is built with assertions and aborts the process on a truncated stream), and the
  *   pixel module and the first compressed fragment (RLE header, JPEG / JPEG-LS / JPEG 2000
- *   frame header) are checked against the header. A file that starts like DICOM ("DICM" at
- *   byte 128) but is truncated or damaged is an error that names it; a file without that
- *   preamble is skipped as not DICOM (with a warning).
- * - Uneven gaps (more than SliceSpacingTolerance x the mean apart) are read on the mean gap,
- *   with a warning; the field data says by how much (SliceGapMin, SliceGapMax,
- *   SlicePositionMaxDeviation, and every slice's position in SlicePositions).
+ *   frame header) are checked against the header. A DICOM image file ("DICM" at byte 128)
+ *   that is truncated or damaged is an error that names it and says what is wrong.
+ * - Uneven gaps: the volume always uses the mean gap. A warning comes only where that places
+ *   a slice more than SliceSpacingTolerance (default 0.1) x the mean gap from its recorded
+ *   position; the jitter of PET slice positions (a few hundredths of a millimetre at bed
+ *   boundaries) stays below it. The field data says by how much either way (SliceGapMin,
+ *   SliceGapMax, SlicePositionMaxDeviation, and every slice's position in SlicePositions).
  * - Values: each slice's own RescaleSlope and RescaleIntercept (PET slopes change from slice
- *   to slice), as float. CT: "HU". PET (Modality PT): "SUV" (ConvertPETToSUV, default) or the
- *   rescaled activity ("Activity", in the file's Units). Other modalities: the rescaled values.
+ *   to slice), as float; absent, they are 1 and 0. A slope of 0, or a slope or intercept that
+ *   is not a finite number, in any slice of the series refuses the series with an error that
+ *   names the file and the tag. CT: "HU". PET (Modality PT): "SUV" (ConvertPETToSUV, default)
+ *   or the rescaled activity ("Activity", in the file's Units). Other modalities: the
+ *   rescaled values.
  * - SUV: see dualvisSUV.h (body weight by default; lean body mass or body surface area;
  *   decay correction START or ADMIN; Units BQML, Philips CNTS, GML). A missing tag is an
  *   error that names it, unless the value is set on the reader (PatientWeight, ...). The
@@ -102,8 +114,11 @@ public:
 
   ///@{
   /**
-   * Gaps between slice positions that differ by more than this fraction of the mean gap
-   * give a warning. Default 0.01.
+   * The volume places the slices on a uniform grid (the mean gap); a slice that lands more
+   * than this fraction of the mean gap from its recorded position gives a warning. Default
+   * 0.1: the jitter of PET slice positions (STS_001: gaps 3.19 to 3.29 mm, slices within
+   * 0.04 mm, 1.2 % of a gap, of the grid) passes without one. The figures are in the field
+   * data either way.
    */
   vtkSetClampMacro(SliceSpacingTolerance, double, 0.0, 1.0);
   vtkGetMacro(SliceSpacingTolerance, double);
@@ -187,7 +202,7 @@ protected:
   char* FileName = nullptr;
   vtkStringArray* FileNames = nullptr;
   char* SeriesInstanceUID = nullptr;
-  double SliceSpacingTolerance = 0.01;
+  double SliceSpacingTolerance = 0.1;
   bool ConvertPETToSUV = true;
   int SUVNormalization = BODY_WEIGHT;
   double PatientWeight = 0.0;

@@ -445,7 +445,9 @@ TEST(DICOMReader, RefusesTiltMissingSlicesAndDuplicates)
 TEST(DICOMReader, UnevenSpacingIsReadOnTheMeanGapAndReported)
 {
   const std::string folder = ScratchFolder("uneven");
-  const double z[5] = { 0.0, 2.0, 4.2, 6.1, 8.0 }; // gaps 2.0, 2.2, 1.9, 1.9
+  // Gaps 2.0, 2.5, 1.6, 1.9: the middle slice lies 0.5 mm (a quarter of the mean gap) off the
+  // uniform grid, well past the 10 % that the warning waits for.
+  const double z[5] = { 0.0, 2.0, 4.5, 6.1, 8.0 };
   for (int k = 0; k < 5; ++k)
   {
     SliceSpec s = CTSlice(k);
@@ -456,14 +458,14 @@ TEST(DICOMReader, UnevenSpacingIsReadOnTheMeanGapAndReported)
   ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
   EXPECT_TRUE(read.Messages->HasWarning("uneven slice spacing")) << read.Messages->Summary();
   EXPECT_NEAR(read.Image->GetSpacing()[2], 2.0, 1e-9); // (8 - 0) / 4
-  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMin"), 1.9, 1e-9);
-  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMax"), 2.2, 1e-9);
-  EXPECT_NEAR(FieldDouble(read.Image, "SlicePositionMaxDeviation"), 0.2, 1e-9); // 4.2 vs 4.0
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMin"), 1.6, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMax"), 2.5, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SlicePositionMaxDeviation"), 0.5, 1e-9); // 4.5 vs 4.0
   auto* positions =
     vtkDoubleArray::SafeDownCast(read.Image->GetFieldData()->GetArray("SlicePositions"));
   ASSERT_NE(positions, nullptr);
   ASSERT_EQ(positions->GetNumberOfValues(), 5);
-  EXPECT_NEAR(positions->GetValue(2), 4.2, 1e-9);
+  EXPECT_NEAR(positions->GetValue(2), 4.5, 1e-9);
   fs::remove_all(folder);
 }
 
@@ -649,5 +651,271 @@ TEST(DICOMReaderBadInput, DamagedFilesGiveAnErrorNotAnAbort)
       << read.Messages->Summary();
     EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
   }
+  fs::remove_all(folder);
+}
+
+namespace
+{
+// Four PET slices 4 mm apart in @a folder, stored value 200 + k.
+void WritePETSeries(const std::string& folder, int count = 4)
+{
+  for (int k = 0; k < count; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Position[2] = 4.0 * k;
+    s.InstanceNumber = k + 1;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), static_cast<int16_t>(200 + k));
+    Write(folder, "pet" + std::to_string(k) + ".dcm", s);
+  }
+}
+
+void WriteObject(
+  const std::string& folder, const std::string& name, const dualvis::test::ObjectSpec& object)
+{
+  const std::string error = dualvis::test::WriteObject((fs::path(folder) / name).string(), object);
+  ASSERT_TRUE(error.empty()) << error;
+}
+
+dualvis::test::ObjectSpec Object(const std::string& sopClass, const std::string& modality, int n)
+{
+  dualvis::test::ObjectSpec o;
+  o.SOPClassUID = sopClass;
+  o.Modality = modality;
+  o.SeriesInstanceUID += "." + std::to_string(n);
+  o.SOPInstanceUID += "." + std::to_string(n);
+  return o;
+}
+
+std::size_t CountWarnings(const MessageRecorder* messages, const std::string& fragment)
+{
+  return static_cast<std::size_t>(
+    std::count_if(messages->Warnings.begin(), messages->Warnings.end(),
+      [&fragment](const std::string& w) { return w.find(fragment) != std::string::npos; }));
+}
+} // namespace
+
+// Issue 8, item 14: a series folder that also holds the study's RT Structure Set, a report, a
+// presentation state or a segmentation (named like slices, so only their content tells) is
+// read; what was skipped is said once.
+TEST(DICOMReaderNonImages, ObjectsWithoutSlicesAreSkippedWithOneWarning)
+{
+  const std::string folder = ScratchFolder("nonimage");
+  WritePETSeries(folder);
+  // An RTSTRUCT-like object: SOP class RT Structure Set, no pixel data, named like a slice.
+  WriteObject(folder, "pet9.dcm", Object("1.2.840.10008.5.1.4.1.1.481.3", "RTSTRUCT", 1));
+  // A structured report and a presentation state.
+  WriteObject(folder, "IM0001", Object("1.2.840.10008.5.1.4.1.1.88.33", "SR", 2));
+  WriteObject(folder, "IM0002", Object("1.2.840.10008.5.1.4.1.1.11.1", "PR", 3));
+  // An object of an unknown SOP class and modality without pixel data.
+  WriteObject(folder, "IM0003", Object("1.2.826.0.1.3680043.10.1341.99", "XX", 4));
+  // A segmentation: it has pixel data, but it is no slice of the PET.
+  SliceSpec seg = PETSlice();
+  seg.Modality = "SEG";
+  seg.SeriesInstanceUID += ".5";
+  seg.Tags[{ 0x0008, 0x0016 }] = "1.2.840.10008.5.1.4.1.1.66.4";
+  seg.Pixels.assign(static_cast<std::size_t>(seg.Columns * seg.Rows), 1);
+  Write(folder, "IM0004", seg);
+
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  EXPECT_EQ(read.Image->GetDimensions()[2], 4);
+  EXPECT_STREQ(read.Reader->GetModality(), "PT");
+  EXPECT_NEAR(Value(read.Image, 0, 0, 3) / read.Reader->GetSUVFactor(), 203.0, 1e-3);
+  // One series: the skipped objects are not offered as series.
+  EXPECT_EQ(read.Reader->GetAvailableSeries()->GetNumberOfValues(), 1);
+  // One warning, which names each object and what it is.
+  EXPECT_EQ(read.Messages->Warnings.size(), 1u) << read.Messages->Summary();
+  EXPECT_EQ(CountWarnings(read.Messages, "skipped 5 file"), 1u) << read.Messages->Summary();
+  for (const char* fragment : { "pet9.dcm", "RTSTRUCT", "IM0001", "SR", "IM0002", "PR", "IM0003",
+         "without pixel data", "IM0004", "SEG" })
+  {
+    EXPECT_TRUE(read.Messages->HasWarning(fragment))
+      << fragment << ": " << read.Messages->Summary();
+  }
+  EXPECT_FALSE(read.Messages->HasWarning("damaged")) << read.Messages->Summary();
+
+  // The same files given as a list.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    for (const char* name : { "pet0.dcm", "pet1.dcm", "pet9.dcm", "pet2.dcm", "pet3.dcm" })
+    {
+      reader->AddFileName((fs::path(folder) / name).string().c_str());
+    }
+    reader->Update();
+    EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
+    EXPECT_EQ(reader->GetOutput()->GetDimensions()[2], 4);
+    EXPECT_EQ(messages->Warnings.size(), 1u) << messages->Summary();
+    EXPECT_TRUE(messages->HasWarning("pet9.dcm")) << messages->Summary();
+  }
+  // The structure set chosen as the file to read: an error that says what it is.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    const std::string rtstruct = (fs::path(folder) / "pet9.dcm").string();
+    reader->SetFileName(rtstruct.c_str());
+    reader->Update();
+    EXPECT_TRUE(messages->HasError(rtstruct)) << messages->Summary();
+    EXPECT_TRUE(messages->HasError("RTSTRUCT")) << messages->Summary();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(reader->CanReadFile(rtstruct.c_str()), 0);
+  }
+  // Only the objects: no image to read, and the error says what was there.
+  for (int k = 0; k < 4; ++k)
+  {
+    fs::remove(fs::path(folder) / ("pet" + std::to_string(k) + ".dcm"));
+  }
+  {
+    Read only(folder);
+    EXPECT_TRUE(only.Messages->HasError("no DICOM image files")) << only.Messages->Summary();
+    EXPECT_TRUE(only.Messages->HasError("RTSTRUCT")) << only.Messages->Summary();
+    EXPECT_EQ(only.Image->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(folder);
+}
+
+// The other side of item 14: a file whose SOP class says it is a slice but which holds no
+// pixel data (cut short between two elements) is still refused, not skipped.
+TEST(DICOMReaderNonImages, ASliceWithoutPixelDataIsStillAnError)
+{
+  const std::string folder = ScratchFolder("nopixels");
+  WritePETSeries(folder);
+  dualvis::test::ObjectSpec broken = Object("1.2.840.10008.5.1.4.1.1.128", "PT", 6);
+  broken.SeriesInstanceUID = PETSlice().SeriesInstanceUID;
+  WriteObject(folder, "pet4.dcm", broken);
+  Read read(folder);
+  EXPECT_TRUE(read.Messages->HasError("pet4.dcm")) << read.Messages->Summary();
+  EXPECT_TRUE(read.Messages->HasError("without pixel data")) << read.Messages->Summary();
+  EXPECT_EQ(read.Image->GetNumberOfPoints(), 0);
+  fs::remove_all(folder);
+}
+
+// Item 15: a RescaleSlope of 0 would make a slice the intercept everywhere, a non-finite or
+// unreadable one would be taken as 1; the series is refused with the file named.
+TEST(DICOMReaderBadInput, ZeroOrNonFiniteRescaleSlopeIsRefused)
+{
+  struct Case
+  {
+    const char* Slope;
+    const char* Expected;
+  };
+  for (const Case& c : { Case{ "0", "is 0 in" }, Case{ "0.0", "is 0 in" },
+         Case{ "inf", "is not a finite number ('inf') in" },
+         Case{ "nan", "is not a finite number ('nan') in" },
+         Case{ "abc", "is not a finite number ('abc') in" } })
+  {
+    const std::string folder = ScratchFolder("slope0");
+    for (int k = 0; k < 3; ++k)
+    {
+      SliceSpec s = CTSlice(k);
+      if (k == 1)
+      {
+        s.RawTags[{ 0x0028, 0x1053 }] = c.Slope;
+      }
+      Write(folder, "s" + std::to_string(k) + ".dcm", s);
+    }
+    const std::string bad = (fs::path(folder) / "s1.dcm").string();
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError(std::string("RescaleSlope (0028,1053) ") + c.Expected))
+      << c.Slope << ": " << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError(bad)) << c.Slope << ": " << read.Messages->Summary();
+    EXPECT_EQ(read.Image->GetNumberOfPoints(), 0) << c.Slope;
+    fs::remove_all(folder);
+  }
+  // A non-finite intercept likewise; an absent slope and intercept are 1 and 0.
+  const std::string folder = ScratchFolder("intercept");
+  for (int k = 0; k < 3; ++k)
+  {
+    SliceSpec s = CTSlice(k);
+    if (k == 2)
+    {
+      s.RawTags[{ 0x0028, 0x1052 }] = "-inf";
+    }
+    Write(folder, "s" + std::to_string(k) + ".dcm", s);
+  }
+  {
+    Read read(folder);
+    EXPECT_TRUE(read.Messages->HasError("RescaleIntercept (0028,1052) is not a finite number"))
+      << read.Messages->Summary();
+    EXPECT_TRUE(read.Messages->HasError("s2.dcm")) << read.Messages->Summary();
+  }
+  SliceSpec plain = CTSlice(2);
+  plain.RawTags[{ 0x0028, 0x1052 }] = "";
+  plain.RawTags[{ 0x0028, 0x1053 }] = "";
+  Write(folder, "s2.dcm", plain);
+  {
+    Read read(folder);
+    ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+    EXPECT_EQ(Value(read.Image, 0, 0, 2), 200.0f) << "slope 1, intercept 0";
+    EXPECT_EQ(Value(read.Image, 0, 0, 1), 100.0f - 1024.0f);
+  }
+  fs::remove_all(folder);
+}
+
+// Item 16: a file in the list that is not there is named as missing, not as "no DICOM
+// preamble", and the series is refused (a slice would be lost).
+TEST(DICOMReaderBadInput, MissingFileInTheListIsNamed)
+{
+  const std::string folder = ScratchFolder("listmissing");
+  for (int k = 0; k < 3; ++k)
+  {
+    Write(folder, "s" + std::to_string(k), CTSlice(k));
+  }
+  const std::string missing = (fs::path(folder) / "s3").string();
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    for (int k = 0; k < 4; ++k)
+    {
+      reader->AddFileName((fs::path(folder) / ("s" + std::to_string(k))).string().c_str());
+    }
+    reader->Update();
+    EXPECT_TRUE(messages->HasError("'" + missing + "'")) << messages->Summary();
+    EXPECT_TRUE(messages->HasError("does not exist")) << messages->Summary();
+    EXPECT_FALSE(messages->HasError("preamble")) << messages->Summary();
+    EXPECT_FALSE(messages->HasWarning("preamble")) << messages->Summary();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  // A folder in the list: said so.
+  {
+    vtkNew<vtkPETCTDICOMReader> reader;
+    vtkNew<MessageRecorder> messages;
+    messages->Observe(reader);
+    reader->AddFileName((fs::path(folder) / "s0").string().c_str());
+    reader->AddFileName(folder.c_str());
+    reader->Update();
+    EXPECT_TRUE(messages->HasError("'" + folder + "'")) << messages->Summary();
+    EXPECT_TRUE(messages->HasError("a folder, not a file")) << messages->Summary();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  fs::remove_all(folder);
+}
+
+// Item 17: PET slice positions jitter by a few hundredths of a millimetre (STS_001: gaps
+// 3.19 to 3.29 mm); that is read without a warning, the figures are in the field data. A gap
+// that puts slices a tenth of a gap or more off the uniform grid still warns.
+TEST(DICOMReader, PETPositionJitterIsNotWarnedAbout)
+{
+  const std::string folder = ScratchFolder("jitter");
+  // Gaps of 3.27 mm give or take 0.05 mm: slices within 0.05 mm of the mean grid.
+  const double jitter[8] = { 0.0, 0.04, -0.03, 0.05, -0.04, 0.02, -0.05, 0.0 };
+  for (int k = 0; k < 8; ++k)
+  {
+    SliceSpec s = PETSlice();
+    s.Position[2] = -800.0 + 3.27 * k + jitter[k];
+    s.InstanceNumber = k + 1;
+    s.Pixels.assign(static_cast<std::size_t>(s.Columns * s.Rows), 100);
+    Write(folder, "j" + std::to_string(k), s);
+  }
+  Read read(folder);
+  ASSERT_TRUE(read.Messages->Errors.empty()) << read.Messages->Summary();
+  EXPECT_TRUE(read.Messages->Warnings.empty()) << read.Messages->Summary();
+  EXPECT_NEAR(read.Image->GetSpacing()[2], 3.27, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMin"), 3.27 - 0.09, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SliceGapMax"), 3.27 + 0.08, 1e-9);
+  EXPECT_NEAR(FieldDouble(read.Image, "SlicePositionMaxDeviation"), 0.05, 1e-9);
   fs::remove_all(folder);
 }

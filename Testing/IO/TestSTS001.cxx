@@ -2,6 +2,7 @@
 // whole-body FDG PET (BQML, per-slice slopes, uneven slice gaps) and a CT crop around a thigh
 // sarcoma in the same FrameOfReference. The PET's geometry, its SUV factor against one worked
 // out by hand from the tags, plausible SUVs, and the CT landing in the PET's thigh.
+#include "dualvisTestDICOM.h"
 #include "dualvisTestScenes.h"
 #include "vtkCTBedRemoval.h"
 #include "vtkPETCTDICOMReader.h"
@@ -14,10 +15,18 @@
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
 
+#include <gdcmDataSet.h>
+#include <gdcmItem.h>
+#include <gdcmReader.h>
+#include <gdcmSequenceOfItems.h>
+#include <gdcmStringFilter.h>
+#include <gdcmTag.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -45,6 +54,56 @@ double FieldDouble(vtkImageData* image, const char* name)
 {
   vtkDataArray* a = image->GetFieldData()->GetArray(name);
   return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : NAN;
+}
+
+// A tag of @a path as text, read with GDCM alone (top level, or in the first item of the
+// sequence @a in); "(absent)" where it is not there.
+std::string FileTag(
+  const std::string& path, uint16_t group, uint16_t element, gdcm::Tag in = gdcm::Tag(0, 0))
+{
+  gdcm::Reader reader;
+  reader.SetFileName(path.c_str());
+  if (!reader.Read())
+  {
+    return "(unreadable)";
+  }
+  gdcm::StringFilter filter;
+  filter.SetFile(reader.GetFile());
+  const gdcm::DataSet* ds = &reader.GetFile().GetDataSet();
+  if (in != gdcm::Tag(0, 0))
+  {
+    if (!ds->FindDataElement(in))
+    {
+      return "(absent)";
+    }
+    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds->GetDataElement(in).GetValueAsSQ();
+    if (!sq || sq->GetNumberOfItems() == 0)
+    {
+      return "(absent)";
+    }
+    ds = &sq->GetItem(1).GetNestedDataSet();
+  }
+  const gdcm::Tag tag(group, element);
+  if (!ds->FindDataElement(tag))
+  {
+    return "(absent)";
+  }
+  std::string value = filter.ToString(ds->GetDataElement(tag));
+  while (!value.empty() && (value.back() == ' ' || value.back() == '\0'))
+  {
+    value.pop_back();
+  }
+  return value;
+}
+
+// The same as a number (NaN where it is not one).
+double FileNumber(
+  const std::string& path, uint16_t group, uint16_t element, gdcm::Tag in = gdcm::Tag(0, 0))
+{
+  const std::string text = FileTag(path, group, element, in);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? value : NAN;
 }
 
 // Both series, read once for all tests.
@@ -142,7 +201,6 @@ TEST_F(STS001, PETGeometryAndUnevenSlicePositions)
   const double gapMax = FieldDouble(pet, "SliceGapMax");
   EXPECT_NEAR(gapMin, 3.19, 0.005);
   EXPECT_NEAR(gapMax, 3.29, 0.005);
-  EXPECT_TRUE(PETMessages->HasWarning("uneven slice spacing")) << PETMessages->Summary();
   const double deviation = FieldDouble(pet, "SlicePositionMaxDeviation");
   EXPECT_GT(deviation, 0.0);
   EXPECT_LT(deviation, 0.5 * spacing[2]) << "the mean gap places every slice within half a gap";
@@ -158,24 +216,74 @@ TEST_F(STS001, PETGeometryAndUnevenSlicePositions)
 
 TEST_F(STS001, SUVFactorEqualsTheOneWorkedOutByHand)
 {
-  // Tags (../shared/data/README.md): PatientWeight 71 kg, RadionuclideTotalDose 388777472 Bq,
-  // RadionuclideHalfLife 6588 s, RadiopharmaceuticalStartTime 10:35:00, SeriesTime 11:20:11,
-  // DecayCorrection START. Decay time: 11:20:11 - 10:35:00 = 45 min 11 s = 2711 s.
+  // The tags, read from the first PET file with GDCM's plain reader (not the one under test),
+  // are those ../shared/data/README.md lists.
+  const std::string file = (StudyFolder / "PET_wholebody" / "1-001.dcm").string();
+  const gdcm::Tag drug(0x0054, 0x0016);                  // RadiopharmaceuticalInformationSequence
+  EXPECT_EQ(FileNumber(file, 0x0010, 0x1030), 71.0);     // PatientWeight, kg
+  EXPECT_EQ(FileNumber(file, 0x0008, 0x0031), 112011.0); // SeriesTime, HHMMSS
+  EXPECT_EQ(FileTag(file, 0x0054, 0x1102), "START");     // DecayCorrection
+  EXPECT_EQ(FileNumber(file, 0x0018, 0x1074, drug), 388777472.0); // RadionuclideTotalDose, Bq
+  EXPECT_EQ(FileNumber(file, 0x0018, 0x1075, drug), 6588.0);      // RadionuclideHalfLife, s
+  EXPECT_EQ(FileNumber(file, 0x0018, 0x1072, drug), 103500.0);    // RadiopharmaceuticalStartTime
+
+  // By hand: decay time 11:20:11 - 10:35:00 = 45 min 11 s; the dose at the series start,
+  // 388777472 * 2^(-2711 / 6588) = 292.30 MBq; SUVbw = activity (Bq/ml) * weight (g) / dose.
   const double decayTime = (11 * 3600 + 20 * 60 + 11) - (10 * 3600 + 35 * 60 + 0);
-  ASSERT_EQ(decayTime, 2711.0);
-  // Dose at the series start: 388777472 * 2^(-2711 / 6588) = 292.30 MBq.
   const double decayedDose = 388777472.0 * std::pow(2.0, -decayTime / 6588.0);
-  // SUVbw = activity (Bq/ml) * weight (g) / dose (Bq): factor = 71000 / 292.30e6.
   const double byHand = 71.0 * 1000.0 / decayedDose;
-  EXPECT_NEAR(decayedDose, 292.298e6, 0.001e6);
-  EXPECT_NEAR(byHand, 2.42903e-4, 1e-9);
-  EXPECT_NEAR(PET->GetSUVFactor(), byHand, 1e-12 * byHand);
   vtkImageData* pet = PET->GetOutput();
+  EXPECT_DOUBLE_EQ(FieldDouble(pet, "SUVDecayTime"), decayTime);
+  EXPECT_NEAR(FieldDouble(pet, "SUVDecayedDose"), decayedDose, 1e-9 * decayedDose);
+  EXPECT_NEAR(PET->GetSUVFactor(), byHand, 1e-12 * byHand);
   EXPECT_NEAR(FieldDouble(pet, "SUVFactor"), byHand, 1e-12 * byHand);
-  EXPECT_DOUBLE_EQ(FieldDouble(pet, "SUVDecayTime"), 2711.0);
   EXPECT_EQ(FieldString(pet, "SUVScanTimeSource"), "SeriesTime");
   std::cout << "STS_001 SUV factor: by hand " << byHand << ", read " << PET->GetSUVFactor()
-            << " (g/ml per Bq/ml)\n";
+            << " (g/ml per Bq/ml); decayed dose " << FieldDouble(pet, "SUVDecayedDose")
+            << " Bq after " << FieldDouble(pet, "SUVDecayTime") << " s\n";
+}
+
+// Issue 8, item 17: the PET's slice positions jitter by up to 0.04 mm around the mean grid
+// (gaps 3.19 to 3.29 mm), which is normal for PET: the load says nothing (ParaView would pop
+// up its Output Messages window); the figures stay in the field data.
+TEST_F(STS001, PETLoadsWithoutAWarning)
+{
+  EXPECT_TRUE(PETMessages->Errors.empty()) << PETMessages->Summary();
+  EXPECT_TRUE(PETMessages->Warnings.empty()) << PETMessages->Summary();
+  vtkImageData* pet = PET->GetOutput();
+  EXPECT_LT(FieldDouble(pet, "SliceGapMin"), FieldDouble(pet, "SliceGapMax"));
+  EXPECT_GT(FieldDouble(pet, "SlicePositionMaxDeviation"), 0.0);
+}
+
+// Issue 8, item 14: the PET exported with its RT Structure Set in the same folder (the usual
+// export) is read; the structure set is skipped with one warning that names it.
+TEST_F(STS001, PETFolderWithItsStructureSetIsRead)
+{
+  const fs::path structureSet = StudyFolder / "RTSTRUCT" / "GTV_Mass_PET.dcm";
+  if (!fs::is_regular_file(structureSet))
+  {
+    GTEST_SKIP() << structureSet.string() << " is absent: skipped";
+  }
+  // Links to the real files in a scratch folder (the data is not copied).
+  const std::string folder = dualvis::test::ScratchFolder("sts001_with_rtstruct");
+  for (const auto& entry : fs::directory_iterator(StudyFolder / "PET_wholebody"))
+  {
+    fs::create_symlink(entry.path(), fs::path(folder) / entry.path().filename());
+  }
+  fs::create_symlink(structureSet, fs::path(folder) / "1-268.dcm"); // named like a slice
+  vtkNew<vtkPETCTDICOMReader> reader;
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(reader);
+  reader->SetDirectoryName(folder.c_str());
+  reader->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
+  EXPECT_EQ(reader->GetOutput()->GetDimensions()[2], 267);
+  EXPECT_NEAR(reader->GetSUVFactor(), PET->GetSUVFactor(), 1e-15);
+  EXPECT_EQ(messages->Warnings.size(), 1u) << messages->Summary();
+  EXPECT_TRUE(messages->HasWarning("1-268.dcm")) << messages->Summary();
+  EXPECT_TRUE(messages->HasWarning("RTSTRUCT")) << messages->Summary();
+  std::cout << "STS_001 PET with its RTSTRUCT: " << messages->Summary() << "\n";
+  fs::remove_all(folder);
 }
 
 TEST_F(STS001, SUVsArePlausibleBladderHottestTumourHot)

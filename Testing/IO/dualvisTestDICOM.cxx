@@ -11,9 +11,11 @@
 #include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageWriter.h>
 #include <gdcmItem.h>
+#include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmTag.h>
 #include <gdcmVR.h>
+#include <gdcmWriter.h>
 
 #include <filesystem>
 #include <unistd.h>
@@ -47,6 +49,45 @@ void Put(gdcm::DataSet& ds, const TagKey& key, const std::string& value)
   const gdcm::Tag tag(key.first, key.second);
   const gdcm::DictEntry& entry = gdcm::Global::GetInstance().GetDicts().GetDictEntry(tag);
   Put(ds, tag, value, entry.GetVR());
+}
+
+// A sequence of one item holding @a tags, under @a tag.
+void PutSequence(gdcm::DataSet& ds, const TagKey& tag, const std::map<TagKey, std::string>& tags)
+{
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
+  sq->SetLengthToUndefined();
+  gdcm::Item item;
+  item.SetVLToUndefined();
+  for (const auto& entry : tags)
+  {
+    Put(item.GetNestedDataSet(), entry.first, entry.second);
+  }
+  sq->AddItem(item);
+  gdcm::DataElement de(gdcm::Tag(tag.first, tag.second));
+  de.SetVR(gdcm::VR::SQ);
+  de.SetValue(*sq);
+  de.SetVLToUndefined();
+  ds.Replace(de);
+}
+
+// Reads @a path back and writes it again with @a tags replacing what is there.
+std::string Rewrite(const std::string& path, const std::map<TagKey, std::string>& tags)
+{
+  gdcm::Reader reader;
+  reader.SetFileName(path.c_str());
+  if (!reader.Read())
+  {
+    return "GDCM could not read back " + path;
+  }
+  gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  for (const auto& tag : tags)
+  {
+    Put(ds, tag.first, tag.second);
+  }
+  gdcm::Writer writer;
+  writer.SetFile(reader.GetFile());
+  writer.SetFileName(path.c_str());
+  return writer.Write() ? std::string() : "GDCM could not write " + path + " again";
 }
 
 const char* SOPClass(const std::string& modality)
@@ -107,20 +148,7 @@ std::string WriteSlice(const std::string& path, const SliceSpec& s)
   }
   if (!s.Radiopharmaceutical.empty())
   {
-    gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems;
-    sq->SetLengthToUndefined();
-    gdcm::Item item;
-    item.SetVLToUndefined();
-    for (const auto& tag : s.Radiopharmaceutical)
-    {
-      Put(item.GetNestedDataSet(), tag.first, tag.second);
-    }
-    sq->AddItem(item);
-    gdcm::DataElement de(gdcm::Tag(0x0054, 0x0016));
-    de.SetVR(gdcm::VR::SQ);
-    de.SetValue(*sq);
-    de.SetVLToUndefined();
-    ds.Replace(de);
+    PutSequence(ds, { 0x0054, 0x0016 }, s.Radiopharmaceutical);
   }
   if (!s.PhilipsSUVScaleFactor.empty() || !s.PhilipsActivityScaleFactor.empty())
   {
@@ -154,6 +182,36 @@ std::string WriteSlice(const std::string& path, const SliceSpec& s)
       return "GDCM could not compress to " + s.Compression;
     }
     writer.SetImage(change.GetOutput());
+  }
+  writer.SetFileName(path.c_str());
+  if (!writer.Write())
+  {
+    return "GDCM could not write " + path;
+  }
+  return s.RawTags.empty() ? std::string() : Rewrite(path, s.RawTags);
+}
+
+std::string WriteObject(const std::string& path, const ObjectSpec& o)
+{
+  gdcm::Writer writer;
+  gdcm::File& file = writer.GetFile();
+  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  gdcm::DataSet& ds = file.GetDataSet();
+  Put(ds, { 0x0008, 0x0016 }, o.SOPClassUID);
+  Put(ds, { 0x0008, 0x0018 }, o.SOPInstanceUID);
+  Put(ds, { 0x0008, 0x0060 }, o.Modality);
+  Put(ds, { 0x0010, 0x0010 }, "Test^Phantom");
+  Put(ds, { 0x0010, 0x0020 }, "DUALVIS-TEST");
+  Put(ds, { 0x0020, 0x000d }, o.StudyInstanceUID);
+  Put(ds, { 0x0020, 0x000e }, o.SeriesInstanceUID);
+  Put(ds, { 0x0020, 0x0052 }, o.FrameOfReferenceUID);
+  for (const auto& tag : o.Tags)
+  {
+    Put(ds, tag.first, tag.second);
+  }
+  if (o.SequenceTag != TagKey(0, 0))
+  {
+    PutSequence(ds, o.SequenceTag, o.ItemTags);
   }
   writer.SetFileName(path.c_str());
   return writer.Write() ? std::string() : "GDCM could not write " + path;

@@ -41,10 +41,36 @@ struct SliceSpec
   std::string PhilipsActivityScaleFactor;
   /// "" explicit VR little endian, or "rle", "jpeg-lossless", "jpegls".
   std::string Compression;
+  /// Text-valued tags written over what GDCM's image writer put in the file (it writes
+  /// RescaleSlope and RescaleIntercept from Slope and Intercept, so a value such as "0" or
+  /// "inf" can only be set this way); an empty value removes the tag.
+  std::map<TagKey, std::string> RawTags;
+};
+
+/// A DICOM object without pixel data: an RT Structure Set, a structured report, a
+/// presentation state ... (the SOP class and Modality say which).
+struct ObjectSpec
+{
+  std::string SOPClassUID = "1.2.840.10008.5.1.4.1.1.481.3"; ///< RT Structure Set Storage
+  std::string Modality = "RTSTRUCT";
+  std::string StudyInstanceUID = "1.2.826.0.1.3680043.10.1341.1";
+  std::string SeriesInstanceUID = "1.2.826.0.1.3680043.10.1341.1.7";
+  std::string SOPInstanceUID = "1.2.826.0.1.3680043.10.1341.1.7.1";
+  std::string FrameOfReferenceUID = "1.2.826.0.1.3680043.10.1341.1.9";
+  /// Text-valued top-level tags; an empty value removes the tag.
+  std::map<TagKey, std::string> Tags;
+  /// A sequence of one item (e.g. (3006,0010) ReferencedFrameOfReferenceSequence of an RT
+  /// Structure Set), to make the object look like the real thing; (0,0) = none.
+  TagKey SequenceTag = { 0x3006, 0x0010 };
+  std::map<TagKey, std::string> ItemTags = { { { 0x0020, 0x0052 },
+    "1.2.826.0.1.3680043.10.1341.1.9" } };
 };
 
 /// Writes @a slice to @a path; "" on success, else what went wrong.
 std::string WriteSlice(const std::string& path, const SliceSpec& slice);
+
+/// Writes @a object to @a path (explicit VR little endian, no pixel data); "" on success.
+std::string WriteObject(const std::string& path, const ObjectSpec& object);
 
 /// A PET slice with the SUV tags of a typical GE study (Units BQML, DecayCorrection START,
 /// weight 70 kg, size 1.75 m, dose 370 MBq at 09:00:00, half-life 6586.2 s, series 10:00:00).
