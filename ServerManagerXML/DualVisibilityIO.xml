@@ -79,12 +79,12 @@
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="SliceSpacingTolerance" command="SetSliceSpacingTolerance"
-                            number_of_elements="1" default_values="0.01"
+                            number_of_elements="1" default_values="0.1"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
-          Gaps between slice positions that differ by more than this fraction of the mean gap
-          give a warning (the volume uses the mean gap either way).
+          A slice placed more than this fraction of the mean gap from its recorded position
+          gives a warning (the volume uses the mean gap either way).
         </Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
