@@ -90,6 +90,24 @@ if (DUALVISIBILITY_BUILD_PLUGIN)
     AUTOLOAD             "")
 endif ()
 
+# --- find_package(DualVisibility) from an installed tree ----------------------------------
+include(CMakePackageConfigHelpers)
+set(DUALVISIBILITY_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/dualvisibility")
+configure_package_config_file(
+  "${CMAKE_CURRENT_SOURCE_DIR}/DualVisibilityConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/DualVisibilityConfig.cmake"
+  INSTALL_DESTINATION "${DUALVISIBILITY_CMAKE_DIR}"
+  PATH_VARS           DUALVISIBILITY_PYTHON_DIR CMAKE_INSTALL_LIBDIR)
+write_basic_package_version_file(
+  "${CMAKE_CURRENT_BINARY_DIR}/DualVisibilityConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(
+  FILES       "${CMAKE_CURRENT_BINARY_DIR}/DualVisibilityConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/DualVisibilityConfigVersion.cmake"
+  DESTINATION "${DUALVISIBILITY_CMAKE_DIR}"
+  COMPONENT   development)
+install(FILES LICENSE README.md DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/dualvisibility")
+
 add_subdirectory(examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -8,7 +8,6 @@ set(sources
 
 # Plain C++ (no VTK classes): not wrapped for Python.
 set(nowrap_headers
-  Core/dualvis/VisibilityMath.h
   dualvisHistogramTable.h
   dualvisParallel.h
   dualvisPipeline.h)
@@ -17,6 +16,10 @@ vtk_module_add_module(DualVisibility::Filters
   CLASSES         ${classes}
   SOURCES         ${sources}
   NOWRAP_HEADERS  ${nowrap_headers})
+# The VTK-free core keeps its folder when installed: headers include "dualvis/VisibilityMath.h".
+vtk_module_install_headers(
+  FILES   Core/dualvis/VisibilityMath.h
+  SUBDIR  "dualvis")
 vtk_module_include(DualVisibility::Filters
   PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

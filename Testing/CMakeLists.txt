@@ -80,3 +80,12 @@ set_tests_properties(Rendering.VolumeMapper.NoShaderStorageBuffers PROPERTIES
   ENVIRONMENT "DUALVISIBILITY_EXPECT_NO_SSBO=1;MESA_GL_VERSION_OVERRIDE=4.2;MESA_EXTENSION_OVERRIDE=-GL_ARB_shader_storage_buffer_object"
   FAIL_REGULAR_EXPRESSION "SKIPPED")
 add_subdirectory(IO)
+
+# The installed tree alone: find_package(DualVisibility) from a downstream project, and
+# pvpython with the installed package and plugin.
+add_test(NAME Install.ConsumerAndPvpython
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Install" "-DPVPYTHON=${PVPYTHON_EXECUTABLE}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/TestInstall.cmake")
+set_tests_properties(Install.ConsumerAndPvpython PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -5,4 +5,9 @@ set(python_files
   pv.py)
 foreach (file IN LISTS python_files)
   configure_file("dualvisibility/${file}" "${package_dir}/${file}" COPYONLY)
+  list(APPEND installed_python_files "${CMAKE_CURRENT_SOURCE_DIR}/dualvisibility/${file}")
 endforeach ()
+install(
+  FILES       ${installed_python_files}
+  DESTINATION "${DUALVISIBILITY_PYTHON_DIR}/dualvisibility"
+  COMPONENT   python)
