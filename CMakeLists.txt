@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 # FindMPI (pulled in by ParaView's config) needs the C language.
 project(DualVisibility VERSION 0.1.0 LANGUAGES C CXX)

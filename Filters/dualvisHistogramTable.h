@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The histogram table contract shared by the CPU reference and the GPU mapper: one row per
 // bin; column "bin", then for each modality N: "N value" (bin centre, data units),
 // "N visibility" (sum of opacity x transparency) and "N visibility fraction" (share of N's

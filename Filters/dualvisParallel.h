@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Parallel loops for our own filters. Debian builds VTK with the Sequential SMP backend as the
 // default; where that is the backend in use, our loops run on STDThread instead (compiled in),
 // without changing the backend for the rest of the process.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Pipeline helpers for our filters.
 #ifndef dualvisPipeline_h
 #define dualvisPipeline_h

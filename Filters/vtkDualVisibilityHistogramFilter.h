@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkDualVisibilityHistogramFilter
  * @brief   CPU reference for dual-modal visibility histograms (no OpenGL)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPETCTPhantomSource
  * @brief   synthetic whole-body PET-CT study: a CT in Hounsfield units and a PET in SUV

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPETCTTransferFunctionPresets
  * @brief   transfer function presets for PET-CT volume rendering

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkDualVisibilityVolumeMapper
  * @brief   GPU ray casting of CT and PET together, with both visibility histograms

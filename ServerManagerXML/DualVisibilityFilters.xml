@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) DualVisibility developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <!-- The built-in PET-CT phantom: port 0 CT (HU), port 1 PET (SUV). -->

@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) DualVisibility developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The DICOM reader's properties, shared by the two ways File > Open reaches it. -->
   <ProxyGroup name="internal_sources">

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(PhantomHistograms Cxx/PhantomHistograms.cxx)
 target_link_libraries(PhantomHistograms PRIVATE
   DualVisibility::Filters DualVisibility::Rendering

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to DualVisibility::IO: which files a DICOM series reader looks at, and what each one
 // is. ListFiles lists a folder; SurveyFiles reads every file's header and sorts the files into
 // image slices, files to skip (with a reason) and files that make the read fail.

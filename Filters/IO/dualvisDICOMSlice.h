@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to DualVisibility::IO: one DICOM file read with GDCM, its header (SliceHeader,
 // ReadSliceHeader) and its pixels (ReadSlicePixels). The header uses only the C++ library;
 // GDCM stays inside dualvisDICOMSlice.cxx.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to DualVisibility::IO: a byte-level walk of a DICOM Part 10 file, in plain C++ (no
 // GDCM, no VTK). Debian's GDCM is built with assertions on and aborts the process on a
 // truncated or damaged stream, so every file is walked here before GDCM parses it.

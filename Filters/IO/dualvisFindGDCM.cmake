@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 # GDCM's core library (Debian: libgdcm-dev), without its VTK bridge. Debian's GDCMTargets.cmake
 # lists GDCM's command-line tools, which live in another package (libgdcm-tools), and says so
 # in a page of STATUS lines; those lines are hidden here. Defines the imported target gdcmMSFF.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to DualVisibility::IO: sampling one image at the grid points of another, in world
 // coordinates (origin, spacing and direction matrix of both), with trilinear interpolation.
 #ifndef dualvisImageSampling_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Standardised uptake value (SUV) from the DICOM PET tags: plain C++, no VTK, no DICOM library.
 //
 //     SUV = C(t) [Bq/ml] * M [g] / D(t0) [Bq]          (body weight: M = PatientWeight)

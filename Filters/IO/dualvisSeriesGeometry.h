@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to DualVisibility::IO: the volume that a set of slices of one series makes, in
 // plain C++ (no GDCM, no VTK): sort along the slice normal, spacing from the positions, and
 // the checks for tilt, missing, duplicated and uneven slices.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCTBedRemoval
  * @brief   removes the scanner table, linen and air from a CT: keeps the body

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPETCTDICOMReader
  * @brief   reads one CT or PET DICOM series into float vtkImageData in patient coordinates:

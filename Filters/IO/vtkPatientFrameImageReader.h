@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPatientFrameImageReader
  * @brief   reads a NIfTI or MetaImage volume into DICOM's patient frame (LPS, mm)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkResamplePETToCTGrid
  * @brief   resamples a PET (or any image) onto a CT's grid in world coordinates

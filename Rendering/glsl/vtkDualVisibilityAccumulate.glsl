@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
         // DualVisibility, DESIGN.md section 1: visibility = a * (1 - A), added to the bin of
         // this sample's scalar in its modality's histogram; the line after composites A.
         if (dvAccumulate != 0)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Visibility histograms, DESIGN.md section 1. Two words per bin: the low and high 32 bits of
 // a 64-bit fixed-point sum (units of 1/dvFixedPointScale), so totals are exact and the same
 // run after run. Layout: [volume][bin][low, high]. No binding qualifier: block binding 0.

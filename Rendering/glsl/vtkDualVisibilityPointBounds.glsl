@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // DualVisibility: each input is composited only inside its own point bounds, as in
 // single-volume rendering and in the CPU reference. VTK 9.2's multi-volume loop accepts
 // texture coordinates in [0, 1], which reach half a voxel beyond the outermost points.

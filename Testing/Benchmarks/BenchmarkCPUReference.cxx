@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): time of the CPU reference, vtkDualVisibilityHistogramFilter, on the
 // PET-CT phantom pair, frontal whole-body view. Prints the median of N runs for volume sizes
 // 128^3 and 256^3 and image sizes 128^2 to 512^2, and the growth ratios.

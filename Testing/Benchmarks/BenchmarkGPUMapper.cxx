@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): frame time of vtkDualVisibilityVolumeMapper against VTK's stock
 // multi-volume mapper, same scene, same process, same window, frames alternating:
 //   (a) vtkOpenGLGPUVolumeRayCastMapper with vtkMultiVolume (stock)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks are programs that print figures, not tests: run them by hand (see README).
 add_executable(BenchmarkCPUReference BenchmarkCPUReference.cxx)
 target_link_libraries(BenchmarkCPUReference PRIVATE

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The CPU reference held to the invariants of DESIGN.md section 1: hand-worked rays,
 // conservation, the paper's two-sphere occlusion experiment (Fig. 2), ROI cuboid and clip
 // planes, two grids, determinism, and clear errors on bad input.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The GPU mapper against the CPU reference and the invariants of DESIGN.md section 1, under
 // real OpenGL (Mesa llvmpipe under Xvfb here).
 #include "dualvisGPUScene.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The mapper in an OpenGL context without shader storage buffers (no OpenGL 4.3): it still
 // draws, and says the histograms are invalid. A program of its own, run by one ctest entry
 // with Mesa's overrides (see Testing/CMakeLists.txt).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The built-in PET-CT phantom: grids as set, plausible HU and SUV in the organs, lesions in
 // shared uptake ranges, one world frame for both outputs, deterministic output.
 #include "vtkPETCTPhantomSource.h"

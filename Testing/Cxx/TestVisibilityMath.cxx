@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The compositing and binning math of DESIGN.md section 1 on hand-made rays, with the answers
 // worked out by hand in the comments.
 #include "dualvis/VisibilityMath.h"

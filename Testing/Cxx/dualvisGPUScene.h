@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A render window with vtkDualVisibilityVolumeMapper drawing one or two volumes, and the CPU
 // reference set up for exactly the same view, so tests can compare the two.
 #ifndef dualvisGPUScene_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Scenes and helpers shared by the tests: synthetic volumes with answers that can be worked
 // out by hand, cameras, and an observer that records VTK errors and warnings.
 #ifndef dualvisTestScenes_h

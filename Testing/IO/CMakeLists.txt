@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of DualVisibility::IO: GoogleTest (IO.*) and pvpython (pvpython.io_*).
 include("${PROJECT_SOURCE_DIR}/Filters/IO/dualvisFindGDCM.cmake")
 

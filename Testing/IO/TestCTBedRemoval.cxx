@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkCTBedRemoval on the phantom's CT (air -1000 HU, a body) with a synthetic table added
 // under the body's back (+y, posterior): a separate table is dropped by the connected
 // components, a touching one by the bed template or by the opening; the body stays intact

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPETCTDICOMReader on DICOM files the tests write with GDCM, for what the real data lacks:
 // shuffled slice order, per-slice slopes, an oblique orientation, mixed series, missing tags,
 // CNTS units, DecayCorrection ADMIN, tilt, missing and uneven slices, compressed transfer

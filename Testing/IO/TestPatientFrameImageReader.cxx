@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPatientFrameImageReader: NIfTI (RAS, qform/sform) and MetaImage (LPS, TransformMatrix)
 // placed in DICOM's LPS patient frame; the real abdominal CT against its own header's sform;
 // bad files refused.

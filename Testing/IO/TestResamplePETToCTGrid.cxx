@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkResamplePETToCTGrid: trilinear in world coordinates with both direction matrices (exact
 // for a linear function), 0 outside the PET, the PET's field data kept, bad input refused.
 #include "dualvisTestScenes.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The real study in ../shared/data/STS_001 (skipped, saying so, where it is absent): a GE
 // whole-body FDG PET (BQML, per-slice slopes, uneven slice gaps) and a CT crop around a thigh
 // sarcoma in the same FrameOfReference. The PET's geometry, its SUV factor against one worked

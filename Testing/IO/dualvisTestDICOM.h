@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // DICOM files written by the tests themselves (with GDCM), for the cases the real data lacks,
 // and a scratch folder per test.
 #ifndef dualvisTestDICOM_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The main job on the built-in default: the PET-CT phantom drawn by vtkDualVisibilityVolumeMapper
 // (CT and PET composited on the GPU, both visibility histograms filled in the same pass), and
 // the CPU reference for the same view. Writes:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: open a DICOM PET-CT study with the DualVisibility plugin, CT in HU and PET in SUV
 on one world frame (DICOM's patient frame, LPS, mm), and print the SUV factor and geometry.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Render the PET-CT phantom with vtkDualVisibilityVolumeMapper from pvpython and write the
 image (PNG), both visibility histograms (CSV) and a plot of them (PNG).
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Visibility-guided transfer-function sweep on the PET-CT phantom, in pvpython with the
 ParaView plugin: for a list of PET opacity ramps and CT windows, render, read both visibility
 histograms, and report how much of the visible PET inside a ROI box around the thigh sarcoma

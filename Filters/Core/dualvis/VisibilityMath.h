@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The dual-modal visibility equations (DESIGN.md section 1), free of VTK and of OpenGL, so
 // that the CPU reference, the GPU shader constants and the unit tests share one definition.
 #ifndef dualvis_VisibilityMath_h

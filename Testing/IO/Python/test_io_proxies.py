@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: the DualVisibility IO proxies. File > Open offers the DICOM readers for a .dcm
 file and for a folder, and the patient-frame reader for NIfTI; the bed removal and the PET
 resampling work as filters on the phantom; on the real study (where present) the PET reads in
