@@ -1,8 +1,10 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
     <!-- "Dual Visibility Volume": CT (the shown source) and PET ray cast together, with the two
-         visibility histograms published for the "Visibility Histograms" source. -->
-    <RepresentationProxy name="DualVisibilityVolumeRepresentation"
+         visibility histograms published for the "Visibility Histograms" source. The element
+         name picks the server-manager class vtkSMDualVisibilityRepresentationProxy, which
+         keeps the CT's display when the PET source is deleted. -->
+    <DualVisibilityRepresentationProxy name="DualVisibilityVolumeRepresentation"
                          class="vtkDualVisibilityVolumeRepresentation"
                          processes="client|renderserver|dataserver"
                          si_class="vtkSIProxy">
@@ -165,7 +167,7 @@
           <Link name="ClipPlane2DummyInput" with_property="Input" />
         </ProxyList>
       </Hints>
-    </RepresentationProxy>
+    </DualVisibilityRepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
       <RepresentationType subproxy="DualVisibilityVolume" text="Dual Visibility Volume" />
@@ -264,8 +266,9 @@
     <SourceProxy name="VisibilityHistograms" class="vtkVisibilityHistogramSource"
                  label="Visibility Histograms">
       <Documentation short_help="The visibility histograms of a Dual Visibility Volume">
-        The CT and PET visibility histograms of the "Dual Visibility Volume" that shows this
-        filter's input, updated after every render (columns: bin, CT value, CT visibility,
+        The CT and PET visibility histograms of the "Dual Visibility Volume" display of this
+        filter's input in the chosen view (View; empty: the first display of the input in a
+        view), updated after every render (columns: bin, CT value, CT visibility,
         CT visibility fraction, PET value, ...).
       </Documentation>
       <InputProperty command="SetInputConnection" name="Input">
@@ -277,6 +280,14 @@
           <DataType value="vtkImageData" />
         </DataTypeDomain>
       </InputProperty>
+      <ProxyProperty command="SetView" name="View" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="views" />
+        </ProxyGroupDomain>
+        <Documentation>The render view whose Dual Visibility Volume display of the input is
+          reported (each view has its own histograms). Empty: the first display of the input
+          that is in a view.</Documentation>
+      </ProxyProperty>
       <Hints>
         <LiveSource interval="250" />
         <View type="XYChartView" />

@@ -36,7 +36,8 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
     "DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
   foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python
                           test_representation test_state test_client_server test_gui
-                          test_sweep)
+                          test_sweep test_no_pet test_stale_tables test_render_publishing
+                          test_two_views test_delete_pet test_plugin_twice)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

@@ -1,5 +1,6 @@
 set(classes
   vtkDualVisibilityVolumeRepresentation
+  vtkSMDualVisibilityRepresentationProxy
   vtkVisibilityHistogramSource)
 
 vtk_module_add_module(DualVisibility::Representation

@@ -2,6 +2,7 @@
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkTable.h>
+#include <vtkWeakPointer.h>
 
 #include <map>
 #include <mutex>
@@ -10,20 +11,30 @@ namespace dualvis
 {
 namespace
 {
+struct Entry
+{
+  vtkAlgorithmOutput* CT = nullptr; // compared only, never dereferenced
+  vtkWeakPointer<vtkObject> View;
+  bool InView = false;
+  vtkSmartPointer<vtkTable> Table;
+  unsigned long Order = 0; // creation order of the entry: the default pick is stable
+};
+
 std::mutex& Lock()
 {
   static std::mutex lock;
   return lock;
 }
 
-std::map<vtkAlgorithmOutput*, vtkSmartPointer<vtkTable>>& Tables()
+std::map<const void*, Entry>& Entries()
 {
-  static std::map<vtkAlgorithmOutput*, vtkSmartPointer<vtkTable>> tables;
-  return tables;
+  static std::map<const void*, Entry> entries;
+  return entries;
 }
 } // namespace
 
-void HistogramRegistry::Publish(vtkAlgorithmOutput* key, vtkTable* table)
+void HistogramRegistry::Publish(
+  const void* key, vtkAlgorithmOutput* ct, vtkObject* view, vtkTable* table)
 {
   if (!key || !table)
   {
@@ -31,21 +42,58 @@ void HistogramRegistry::Publish(vtkAlgorithmOutput* key, vtkTable* table)
   }
   auto copy = vtkSmartPointer<vtkTable>::New();
   copy->DeepCopy(table); // a new MTime: consumers see that something changed
+  static unsigned long counter = 0;
   std::lock_guard<std::mutex> guard(Lock());
-  Tables()[key] = copy;
+  auto inserted = Entries().emplace(key, Entry());
+  Entry& entry = inserted.first->second;
+  if (inserted.second)
+  {
+    entry.Order = ++counter;
+  }
+  entry.CT = ct;
+  if (view)
+  {
+    entry.View = view; // out of a view, the entry keeps its last one: a source naming it
+  }                    // then hears why
+  entry.InView = view != nullptr;
+  entry.Table = copy;
 }
 
-vtkSmartPointer<vtkTable> HistogramRegistry::Lookup(vtkAlgorithmOutput* key)
+vtkSmartPointer<vtkTable> HistogramRegistry::Lookup(vtkAlgorithmOutput* ct, vtkObject* view)
 {
   std::lock_guard<std::mutex> guard(Lock());
-  const auto it = Tables().find(key);
-  return it == Tables().end() ? nullptr : it->second;
+  const Entry* best = nullptr;
+  for (const auto& item : Entries())
+  {
+    const Entry& entry = item.second;
+    if (!ct || entry.CT != ct)
+    {
+      continue;
+    }
+    if (view)
+    {
+      if (entry.View == view)
+      {
+        return entry.Table;
+      }
+      continue;
+    }
+    // No view named: the first display in a view, so that the pick does not follow
+    // whichever view rendered last.
+    const bool better = !best || (entry.InView && !best->InView) ||
+      (entry.InView == best->InView && entry.Order < best->Order);
+    if (better)
+    {
+      best = &entry;
+    }
+  }
+  return best ? best->Table : nullptr;
 }
 
-void HistogramRegistry::Withdraw(vtkAlgorithmOutput* key)
+void HistogramRegistry::Withdraw(const void* key)
 {
   std::lock_guard<std::mutex> guard(Lock());
-  Tables().erase(key);
+  Entries().erase(key);
 }
 
 } // namespace dualvis

@@ -1,12 +1,14 @@
-// Hands the histogram table from the representation that renders a CT to the "Visibility
-// Histograms" source placed on the same CT, within one process (builtin mode or a single
-// pvserver). Keyed by the CT's output port, which ParaView gives to both.
+// Hands the histogram tables from the "Dual Visibility Volume" representations to the
+// "Visibility Histograms" sources, within one process (builtin mode or a single pvserver).
+// One entry per representation (a display of a CT in one view): the same CT shown in two
+// views has two entries, and a source picks one by the CT's output port and the view.
 #ifndef dualvisHistogramRegistry_h
 #define dualvisHistogramRegistry_h
 
 #include <vtkSmartPointer.h>
 
 class vtkAlgorithmOutput;
+class vtkObject;
 class vtkTable;
 
 namespace dualvis
@@ -15,12 +17,15 @@ namespace dualvis
 class HistogramRegistry
 {
 public:
-  /// Stores a copy of @a table as the latest histograms of the CT at @a key.
-  static void Publish(vtkAlgorithmOutput* key, vtkTable* table);
-  /// The latest histograms of the CT at @a key, or null if none was rendered.
-  static vtkSmartPointer<vtkTable> Lookup(vtkAlgorithmOutput* key);
-  /// Forgets the CT at @a key (its representation is gone).
-  static void Withdraw(vtkAlgorithmOutput* key);
+  /// Stores a copy of @a table as the latest histograms of representation @a key, which
+  /// shows the CT at @a ct in @a view (null: in no view now; the entry keeps its last view).
+  static void Publish(const void* key, vtkAlgorithmOutput* ct, vtkObject* view, vtkTable* table);
+  /// The latest table of the representation showing the CT at @a ct in @a view; with no
+  /// view, the first representation of that CT (in creation order) that is in a view, else
+  /// the first. Null if there is none.
+  static vtkSmartPointer<vtkTable> Lookup(vtkAlgorithmOutput* ct, vtkObject* view);
+  /// Forgets representation @a key (it is gone); the other displays of its CT stay.
+  static void Withdraw(const void* key);
 };
 
 } // namespace dualvis

@@ -6,13 +6,14 @@
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
-#include <vtkCallbackCommand.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
 #include <vtkDataObject.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMultiProcessController.h>
 #include <vtkMultiVolume.h>
@@ -24,6 +25,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTransform.h>
@@ -31,6 +33,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <string>
 
 vtkStandardNewMacro(vtkDualVisibilityVolumeRepresentation);
 
@@ -41,9 +44,30 @@ constexpr int CTPort = 0;
 constexpr int OutlinePort = 1;
 constexpr int PETPort = 2;
 
+const char* const HiddenReason = "the display is hidden (or shows another representation)";
+
 bool HasPoints(vtkImageData* image)
 {
   return image && image->GetNumberOfPoints() > 0;
+}
+
+// A source that ignores the piece request gives every rank the whole volume: ranks other
+// than the first then keep nothing (the copies would be drawn over each other, and ordered
+// compositing cannot split identical bounds).
+bool IsReplicatedPiece(vtkInformationVector* inputs, vtkImageData* image)
+{
+  vtkInformation* info = inputs->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (!info || !image || !info->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ||
+    info->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) <= 1 || !info->Has(SDDP::UPDATE_PIECE_NUMBER()) ||
+    info->Get(SDDP::UPDATE_PIECE_NUMBER()) == 0 || !info->Has(SDDP::WHOLE_EXTENT()))
+  {
+    return false;
+  }
+  int whole[6];
+  info->Get(SDDP::WHOLE_EXTENT(), whole);
+  const int* extent = image->GetExtent();
+  return std::equal(extent, extent + 6, whole);
 }
 } // namespace
 
@@ -79,11 +103,10 @@ vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
     plane->SetNormal(1, 0, 0);
   }
 
-  vtkNew<vtkCallbackCommand> publish;
-  publish->SetClientData(this);
-  publish->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-    { static_cast<vtkDualVisibilityVolumeRepresentation*>(self)->PublishHistograms(); });
-  this->Mapper->AddObserver(vtkDualVisibilityVolumeMapper::HistogramsUpdatedEvent, publish);
+  // The mapper only says when it counted; the table is published after every render of
+  // the view (RenderEnded), also when the mapper did not count or draw.
+  this->Mapper->AddObserver(vtkDualVisibilityVolumeMapper::HistogramsUpdatedEvent, this,
+    &vtkDualVisibilityVolumeRepresentation::HistogramsCounted);
 
   auto* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
@@ -91,20 +114,23 @@ vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
     // Each rank would ray cast only its piece: visibility depends on what lies in front of a
     // sample, possibly on another rank. Say so rather than publish partial histograms.
     this->Mapper->ComputeHistogramsOff();
+    this->NoHistogramsReason = "several MPI ranks (" +
+      std::to_string(controller->GetNumberOfProcesses()) +
+      "): each would count only its piece of the rays; run pvserver with one rank";
   }
 }
 
 vtkDualVisibilityVolumeRepresentation::~vtkDualVisibilityVolumeRepresentation()
 {
-  if (this->GetNumberOfInputConnections(0) > 0)
-  {
-    dualvis::HistogramRegistry::Withdraw(this->GetInputConnection(0, 0));
-  }
+  this->ObserveRenderer(nullptr);
+  dualvis::HistogramRegistry::Withdraw(this);
 }
 
-int vtkDualVisibilityVolumeRepresentation::FillInputPortInformation(int, vtkInformation* info)
+int vtkDualVisibilityVolumeRepresentation::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // Any data object on the PET port: a non-image PET is ignored (the CT is drawn alone and
+  // the table says so) instead of failing the whole display's pipeline.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkImageData" : "vtkDataObject");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
@@ -237,6 +263,8 @@ void vtkDualVisibilityVolumeRepresentation::SetVisibility(bool visible)
     this->CTVolume->SetVisibility(false);
     this->Both->SetVisibility(false);
     this->OutlineActor->SetVisibility(false);
+    // The view may not render again soon: the last table must not stay valid meanwhile.
+    this->PublishInvalid(HiddenReason, this->RenderView);
   }
 }
 
@@ -246,16 +274,26 @@ int vtkDualVisibilityVolumeRepresentation::RequestData(
 {
   this->CTCache = vtkSmartPointer<vtkImageData>::New();
   this->PETCache = vtkSmartPointer<vtkImageData>::New();
+  this->PETIgnoredReason.clear();
   if (inputVector[0]->GetNumberOfInformationObjects() == 1)
   {
-    if (vtkImageData* ct = vtkImageData::GetData(inputVector[0], 0))
+    vtkImageData* ct = vtkImageData::GetData(inputVector[0], 0);
+    if (ct && !IsReplicatedPiece(inputVector[0], ct))
     {
       this->CTCache->ShallowCopy(ct);
     }
   }
   if (inputVector[1]->GetNumberOfInformationObjects() == 1)
   {
-    if (vtkImageData* pet = vtkImageData::GetData(inputVector[1], 0))
+    vtkDataObject* data = vtkDataObject::GetData(inputVector[1], 0);
+    if (data && !vtkImageData::SafeDownCast(data))
+    {
+      this->PETIgnoredReason = std::string("the PET input is a ") + data->GetClassName() +
+        ", not image data: it is ignored and the CT drawn alone";
+      vtkWarningMacro(<< this->PETIgnoredReason);
+    }
+    vtkImageData* pet = vtkImageData::SafeDownCast(data);
+    if (pet && !IsReplicatedPiece(inputVector[1], pet))
     {
       this->PETCache->ShallowCopy(pet);
       if (!this->PETArrayName.empty())
@@ -264,6 +302,7 @@ int vtkDualVisibilityVolumeRepresentation::RequestData(
       }
     }
   }
+  vtkMath::UninitializeBounds(this->DataBounds); // a rank without data has no bounds
   if (HasPoints(this->CTCache))
   {
     this->CTCache->GetBounds(this->DataBounds);
@@ -289,7 +328,9 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetPiece(inInfo, this, this->Outline->GetOutputDataObject(0), 0, OutlinePort);
     vtkPVRenderView::SetPiece(inInfo, this, this->PETCache, this->PETSize, PETPort);
     vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, PETPort);
-    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+    // Volumes are sorted by the ranks' own pieces (as ParaView's volume representation).
+    vtkPVRenderView::SetOrderedCompositingConfiguration(
+      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
   }
@@ -304,7 +345,16 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
     this->OutlineMapper->SetInputConnection(
       vtkPVRenderView::GetPieceProducer(inInfo, this, OutlinePort));
     this->Mapper->SetInputConnection(0, HasPoints(ct) ? ctProducer : nullptr);
-    this->Mapper->SetInputConnection(1, HasPoints(pet) ? petProducer : nullptr);
+    if (HasPoints(ct) && HasPoints(pet))
+    {
+      this->Mapper->SetInputConnection(1, petProducer);
+    }
+    else if (this->Mapper->GetNumberOfInputConnections(1) > 0)
+    {
+      // Removed, not set to null: the GPU mapper would keep port 1 in its list of inputs
+      // and refuse to draw the CT alone ("Input is nullptr but is required").
+      this->Mapper->RemoveInputConnection(1, 0);
+    }
     this->UpdateMapperParameters(ct, pet);
   }
   return 1;
@@ -368,22 +418,94 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
   }
 }
 
-void vtkDualVisibilityVolumeRepresentation::PublishHistograms()
+void vtkDualVisibilityVolumeRepresentation::HistogramsCounted()
 {
-  if (this->GetNumberOfInputConnections(0) == 0)
+  this->Counted = true;
+}
+
+void vtkDualVisibilityVolumeRepresentation::RenderStarted()
+{
+  this->Counted = false;
+}
+
+void vtkDualVisibilityVolumeRepresentation::RenderEnded()
+{
+  if (this->ObservedRenderer && this->ObservedRenderer->GetSelector())
   {
+    return; // a picking pass: the mapper leaves the histograms as they were
+  }
+  if (!this->GetVisibility())
+  {
+    this->PublishInvalid(HiddenReason, this->RenderView);
+    return;
+  }
+  if (!this->Mapper->GetComputeHistograms())
+  {
+    this->PublishInvalid(this->NoHistogramsReason.empty()
+        ? "histograms are turned off (the mapper's ComputeHistograms)"
+        : this->NoHistogramsReason.c_str(),
+      this->RenderView);
+    return;
+  }
+  if (!this->Counted)
+  {
+    this->PublishInvalid(HasPoints(this->CTCache)
+        ? "the volume was not drawn in the last render (see the Output Messages)"
+        : "no CT data in this process",
+      this->RenderView);
     return;
   }
   vtkTable* table = this->Mapper->GetHistogramTable();
-  if (!this->Mapper->GetComputeHistograms())
+  if (this->PETIgnoredReason.empty())
   {
-    vtkNew<vtkStringArray> why;
-    why->SetName("InvalidReason");
-    why->InsertNextValue("several MPI ranks: each would count only its piece of the rays");
-    table->Initialize();
-    table->GetFieldData()->AddArray(why);
+    this->Publish(table, this->RenderView);
+    return;
   }
-  dualvis::HistogramRegistry::Publish(this->GetInputConnection(0, 0), table);
+  // The note goes on a copy's own field data, not on the mapper's table.
+  vtkNew<vtkTable> noted;
+  noted->ShallowCopy(table);
+  vtkNew<vtkFieldData> fields;
+  fields->ShallowCopy(table->GetFieldData());
+  vtkNew<vtkStringArray> note;
+  note->SetName("PETIgnoredReason");
+  note->InsertNextValue(this->PETIgnoredReason);
+  fields->AddArray(note);
+  noted->SetFieldData(fields);
+  this->Publish(noted, this->RenderView);
+}
+
+void vtkDualVisibilityVolumeRepresentation::Publish(vtkTable* table, vtkObject* view)
+{
+  vtkAlgorithmOutput* ct =
+    this->GetNumberOfInputConnections(0) > 0 ? this->GetInputConnection(0, 0) : nullptr;
+  dualvis::HistogramRegistry::Publish(this, ct, view, table);
+}
+
+void vtkDualVisibilityVolumeRepresentation::PublishInvalid(const char* reason, vtkObject* view)
+{
+  vtkNew<vtkStringArray> why;
+  why->SetName("InvalidReason");
+  why->InsertNextValue(reason);
+  vtkNew<vtkTable> table;
+  table->GetFieldData()->AddArray(why);
+  this->Publish(table, view);
+}
+
+void vtkDualVisibilityVolumeRepresentation::ObserveRenderer(vtkRenderer* renderer)
+{
+  if (this->ObservedRenderer)
+  {
+    this->ObservedRenderer->RemoveObserver(this->StartObserver);
+    this->ObservedRenderer->RemoveObserver(this->EndObserver);
+  }
+  this->ObservedRenderer = renderer;
+  if (renderer)
+  {
+    this->StartObserver = renderer->AddObserver(
+      vtkCommand::StartEvent, this, &vtkDualVisibilityVolumeRepresentation::RenderStarted);
+    this->EndObserver = renderer->AddObserver(
+      vtkCommand::EndEvent, this, &vtkDualVisibilityVolumeRepresentation::RenderEnded);
+  }
 }
 
 bool vtkDualVisibilityVolumeRepresentation::AddToView(vtkView* view)
@@ -397,6 +519,8 @@ bool vtkDualVisibilityVolumeRepresentation::AddToView(vtkView* view)
   renderer->AddVolume(this->CTVolume);
   renderer->AddVolume(this->Both);
   renderer->AddActor(this->OutlineActor);
+  this->RenderView = renderView;
+  this->ObserveRenderer(renderer);
   return this->Superclass::AddToView(view);
 }
 
@@ -411,6 +535,9 @@ bool vtkDualVisibilityVolumeRepresentation::RemoveFromView(vtkView* view)
   renderer->RemoveVolume(this->CTVolume);
   renderer->RemoveVolume(this->Both);
   renderer->RemoveActor(this->OutlineActor);
+  this->ObserveRenderer(nullptr);
+  this->RenderView = nullptr;
+  this->PublishInvalid("the display is not in a render view", nullptr);
   return this->Superclass::RemoveFromView(view);
 }
 
@@ -418,6 +545,8 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PETArrayName: " << this->PETArrayName << "\n";
+  os << indent << "PETIgnoredReason: " << this->PETIgnoredReason << "\n";
+  os << indent << "NoHistogramsReason: " << this->NoHistogramsReason << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "UseROI: " << this->UseROI << "\n";
   os << indent << "ROIPosition: " << this->ROIPosition[0] << " " << this->ROIPosition[1] << " "

@@ -6,7 +6,14 @@
  * Input 0 is the first volume (the CT, the source being shown), input 1 the second (the PET,
  * any pipeline source; optional). Both are drawn by vtkDualVisibilityVolumeMapper through a
  * vtkMultiVolume, each with its own transfer functions, on their own grids in one world frame.
- * After every render the histogram table is published for vtkVisibilityHistogramSource.
+ * Without a PET, or with a PET that is not image data (field data "PETIgnoredReason" of the
+ * table says so), the CT is drawn and counted alone through a plain vtkVolume.
+ *
+ * After every render of its view (the renderer's EndEvent, whether or not the mapper counted)
+ * the representation publishes its table for vtkVisibilityHistogramSource, keyed by this
+ * representation, so that each view of a CT has its own. A table is valid only for the render
+ * that made it: when the display is hidden, out of its view, not drawn, or the histograms are
+ * off, an empty table is published whose field data "InvalidReason" says why.
  *
  * Properties, grouped by where they go:
  * - CT volume property: SetColor, SetScalarOpacity, SetScalarOpacityUnitDistance, SetShade,
@@ -33,6 +40,7 @@
 #include "vtkNew.h"
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
 
 #include <string>
 
@@ -45,6 +53,8 @@ class vtkOutlineSource;
 class vtkPiecewiseFunction;
 class vtkPlane;
 class vtkPolyDataMapper;
+class vtkPVRenderView;
+class vtkRenderer;
 class vtkTable;
 class vtkVolume;
 class vtkVolumeProperty;
@@ -109,7 +119,7 @@ public:
 
   /// The mapper, for scripts that want more than the properties expose.
   vtkDualVisibilityVolumeMapper* GetMapper();
-  /// The histograms of the last render.
+  /// The mapper's histograms of its last render (see the class notes for what is published).
   vtkTable* GetHistogramTable();
   /// The volume property of the CT (0) or the PET (1), as the mapper draws them.
   vtkVolumeProperty* GetVolumeProperty(int port);
@@ -124,7 +134,17 @@ protected:
   bool RemoveFromView(vtkView* view) override;
 
   void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet);
-  void PublishHistograms();
+
+  ///@{
+  /// Publishing: the mapper counted (HistogramsUpdatedEvent); the view's renderer started and
+  /// ended a render; a table, or an empty one with an InvalidReason, for this display.
+  void HistogramsCounted();
+  void RenderStarted();
+  void RenderEnded();
+  void Publish(vtkTable* table, vtkObject* view);
+  void PublishInvalid(const char* reason, vtkObject* view);
+  void ObserveRenderer(vtkRenderer* renderer);
+  ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
   vtkNew<vtkVolume> CTVolume;  // CT alone (no PET connected)
@@ -146,6 +166,14 @@ protected:
   unsigned long PETSize = 0;
   double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };
   std::string PETArrayName;
+  std::string PETIgnoredReason;   // the PET input is not image data
+  std::string NoHistogramsReason; // why the mapper does not count here (MPI ranks)
+
+  vtkWeakPointer<vtkPVRenderView> RenderView;
+  vtkWeakPointer<vtkRenderer> ObservedRenderer;
+  unsigned long StartObserver = 0;
+  unsigned long EndObserver = 0;
+  bool Counted = false; // the mapper counted during the current render
 
   double SampleDistance = 0.0;
   bool UseROI = false;

@@ -21,27 +21,59 @@ int vtkVisibilityHistogramSource::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
+void vtkVisibilityHistogramSource::SetView(vtkObject* view)
+{
+  if (this->View != view || this->ViewSet != (view != nullptr))
+  {
+    this->View = view;
+    this->ViewSet = view != nullptr;
+    this->Modified();
+  }
+}
+
+vtkObject* vtkVisibilityHistogramSource::GetView()
+{
+  return this->View;
+}
+
+vtkTable* vtkVisibilityHistogramSource::FindTable()
+{
+  if (this->GetNumberOfInputConnections(0) == 0 || (this->ViewSet && !this->View))
+  {
+    return nullptr;
+  }
+  // The registry holds the table; the raw pointer stays valid until the next publication.
+  return dualvis::HistogramRegistry::Lookup(this->GetInputConnection(0, 0), this->View);
+}
+
+bool vtkVisibilityHistogramSource::PickedOther(vtkTable* table)
+{
+  // The consumed table may be gone (the weak pointer is then null): that is not "no table".
+  return table ? table != this->ConsumedTable.GetPointer() : !this->ConsumedNoTable;
+}
+
 vtkMTimeType vtkVisibilityHistogramSource::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->GetNumberOfInputConnections(0) > 0)
+  vtkTable* table = this->FindTable();
+  if (this->PickedOther(table))
   {
-    if (vtkTable* table = dualvis::HistogramRegistry::Lookup(this->GetInputConnection(0, 0)))
-    {
-      t = std::max(t, table->GetMTime());
-    }
+    // Another table, or none any more (its display is gone): newer than the output even
+    // where the new table is older.
+    this->PickTime.Modified();
+  }
+  t = std::max(t, this->PickTime.GetMTime());
+  if (table)
+  {
+    t = std::max(t, table->GetMTime());
   }
   return t;
 }
 
 bool vtkVisibilityHistogramSource::GetNeedsUpdate()
 {
-  if (this->GetNumberOfInputConnections(0) == 0)
-  {
-    return false;
-  }
-  vtkTable* table = dualvis::HistogramRegistry::Lookup(this->GetInputConnection(0, 0));
-  if (table && table->GetMTime() != this->ConsumedTableTime)
+  vtkTable* table = this->FindTable();
+  if (this->PickedOther(table) || (table && table->GetMTime() != this->ConsumedTableTime))
   {
     this->Modified();
     return true;
@@ -59,17 +91,22 @@ int vtkVisibilityHistogramSource::RequestData(
   {
     return 1; // chart views append the rows of every rank: only the first one speaks
   }
-  vtkTable* table = dualvis::HistogramRegistry::Lookup(this->GetInputConnection(0, 0));
+  vtkTable* table = this->FindTable();
+  this->ConsumedTable = table;
+  this->ConsumedNoTable = table == nullptr;
+  this->ConsumedTableTime = table ? table->GetMTime() : 0;
   if (!table)
   {
     vtkNew<vtkStringArray> why;
     why->SetName("InvalidReason");
-    why->InsertNextValue("nothing rendered yet: show the input with the Dual Visibility Volume "
-                         "representation in a render view");
+    why->InsertNextValue(this->ViewSet
+        ? "nothing rendered in the chosen view: show the input there with the Dual "
+          "Visibility Volume representation"
+        : "nothing rendered yet: show the input with the Dual Visibility Volume "
+          "representation in a render view");
     output->GetFieldData()->AddArray(why);
     return 1;
   }
-  this->ConsumedTableTime = table->GetMTime();
   output->ShallowCopy(table);
   return 1;
 }
@@ -77,5 +114,7 @@ int vtkVisibilityHistogramSource::RequestData(
 void vtkVisibilityHistogramSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "View: " << this->View.GetPointer() << (this->ViewSet ? "" : " (none named)")
+     << "\n";
   os << indent << "ConsumedTableTime: " << this->ConsumedTableTime << "\n";
 }

@@ -1,15 +1,19 @@
 /**
  * @class   vtkVisibilityHistogramSource
- * @brief   the visibility histograms of the "Dual Visibility Volume" that shows its input
+ * @brief   the visibility histograms of a "Dual Visibility Volume" display of its input
  *
  * Placed on the CT source that a render view shows with the "Dual Visibility Volume"
- * representation, it outputs that representation's latest histogram table (the contract of
- * dualvisHistogramTable.h), for chart views and pvpython. Its MTime follows the published
- * table, so an update after a render brings the new histograms; GetNeedsUpdate() serves
- * ParaView's LiveSource polling, which redraws the charts after every render without Apply.
+ * representation, it outputs that display's latest histogram table (the contract of
+ * dualvisHistogramTable.h), for chart views and pvpython. The histograms belong to a display
+ * in a view: with SetView, the display of the input in that view; without one, the first
+ * display of the input (in creation order) that is in a view, whichever view rendered last.
+ * Its MTime follows the published table, so an update after a render brings the new
+ * histograms; GetNeedsUpdate() serves ParaView's LiveSource polling, which redraws the charts
+ * after every render without Apply.
  *
- * Before anything was rendered, or where the table is invalid, the output is empty and field
- * data "InvalidReason" says why. Rows come from the first process only.
+ * Before anything was rendered, or where the table is invalid (the display hidden, ...), the
+ * output is empty and field data "InvalidReason" says why. Rows come from the first process
+ * only.
  *
  * @sa vtkDualVisibilityVolumeRepresentation
  */
@@ -18,6 +22,9 @@
 
 #include "DualVisibilityRepresentationModule.h"
 #include "vtkTableAlgorithm.h"
+#include "vtkWeakPointer.h"
+
+class vtkTable;
 
 class DUALVISIBILITYREPRESENTATION_EXPORT vtkVisibilityHistogramSource : public vtkTableAlgorithm
 {
@@ -25,6 +32,13 @@ public:
   static vtkVisibilityHistogramSource* New();
   vtkTypeMacro(vtkVisibilityHistogramSource, vtkTableAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The view whose display of the input is reported (ParaView: the "View" property, a
+  /// render view proxy). Null (default): the first display of the input in a view.
+  void SetView(vtkObject* view);
+  vtkObject* GetView();
+  ///@}
 
   /// For ParaView's LiveSource: true (and Modified()) when newer histograms were rendered.
   bool GetNeedsUpdate();
@@ -38,6 +52,15 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  vtkTable* FindTable();
+  /// Whether @a table (found now) is another one than the output was made from.
+  bool PickedOther(vtkTable* table);
+
+  vtkWeakPointer<vtkObject> View;
+  bool ViewSet = false; // a view was named (it may be gone since)
+  vtkWeakPointer<vtkTable> ConsumedTable;
+  bool ConsumedNoTable = true; // the output was made without a table
+  vtkTimeStamp PickTime;       // when FindTable() last found another table than the output's
   vtkMTimeType ConsumedTableTime = 0;
 
 private:

@@ -91,8 +91,9 @@ def compare_with_baseline(view, name, threshold=10.0):
     check(error <= threshold, "%s differs from its baseline by %g" % (name, error))
 
 
-def cpu_reference(display, view, phantom):
-    """The CPU reference (vtkDualVisibilityHistogramFilter) for what the view just drew."""
+def cpu_reference(display, view, phantom, pet=True):
+    """The CPU reference (vtkDualVisibilityHistogramFilter) for what the view just drew; with
+    pet=False for the CT alone."""
     from dualvisibility import vtkDualVisibilityHistogramFilter
     from vtkmodules.vtkCommonCore import vtkObject  # noqa: F401
     representation = display.GetClientSideObject().GetActiveRepresentation()
@@ -100,7 +101,8 @@ def cpu_reference(display, view, phantom):
     reference = vtkDualVisibilityHistogramFilter()
     source = phantom.GetClientSideObject()
     reference.SetFirstVolumeData(source.GetOutputDataObject(0))
-    reference.SetSecondVolumeData(source.GetOutputDataObject(1))
+    if pet:
+        reference.SetSecondVolumeData(source.GetOutputDataObject(1))
     reference.SetVolumeProperty(0, representation.GetVolumeProperty(0))
     reference.SetVolumeProperty(1, representation.GetVolumeProperty(1))
     reference.SetSampleDistance(mapper.GetSampleDistance())
@@ -115,8 +117,11 @@ def cpu_reference(display, view, phantom):
     return pv.table_columns(reference.GetHistogramTable())
 
 
-def compare_with_reference(columns, reference, what):
-    for modality in ("CT", "PET"):
+def compare_with_reference(columns, reference, what, modalities=("CT", "PET")):
+    for modality in modalities:
+        if not check(modality + " visibility" in columns,
+                     "%s: no %s columns in %s" % (what, modality, list(columns))):
+            continue
         gpu = sum(columns[modality + " visibility"])
         cpu = sum(reference[modality + " visibility"])
         l1 = sum(abs(a - b) for a, b in zip(columns[modality + " visibility fraction"],
@@ -125,3 +130,51 @@ def compare_with_reference(columns, reference, what):
         check(cpu > 0 and abs(gpu - cpu) <= 0.01 * cpu,
               "%s: %s total GPU %g vs CPU %g" % (what, modality, gpu, cpu))
         check(l1 < 0.03, "%s: %s L1 %g" % (what, modality, l1))
+
+
+def reason_of(table):
+    """InvalidReason of a fetched histogram table ("" where valid)."""
+    return pv.invalid_reason(table) or ""
+
+
+def check_invalid(table, words, what):
+    """The table is empty and its InvalidReason contains `words`."""
+    reason = reason_of(table)
+    print("%s: %d rows, InvalidReason %r" % (what, table.GetNumberOfRows(), reason))
+    check(table.GetNumberOfRows() == 0, "%s: the table has %d rows, not an empty one"
+          % (what, table.GetNumberOfRows()))
+    check(words in reason, "%s: InvalidReason %r does not say %r" % (what, reason, words))
+
+
+class MessageCapture:
+    """Collects what VTK and ParaView print through vtkOutputWindow (errors, warnings), in
+    this process, while still printing it."""
+
+    def __init__(self):
+        from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+        self.previous = vtkOutputWindow.GetInstance()
+        self.window = vtkStringOutputWindow()
+        vtkOutputWindow.SetInstance(self.window)
+
+    def text(self):
+        return self.window.GetOutput()
+
+    def stop(self):
+        from vtkmodules.vtkCommonCore import vtkOutputWindow
+        vtkOutputWindow.SetInstance(self.previous)
+        text = self.text()
+        if text:
+            print("captured messages:\n" + text)
+        return text
+
+
+def lit_pixels(path, threshold=8):
+    """Number of pixels of a screenshot brighter than `threshold` in any channel (the views
+    have a black background)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return int((pixels[:, :3].max(axis=1) > threshold).sum())

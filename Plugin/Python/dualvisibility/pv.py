@@ -4,9 +4,10 @@ visibility histograms, and run visibility-guided transfer-function sweeps.
 
     from dualvisibility import pv
     pv.load_plugin()
-    display = pv.show_pair(ct_source, pet_source)       # CT port, PET port
+    display = pv.show_pair(ct_source, pet_source)       # CT port, PET port (None: CT alone)
     pv.set_roi_box(display, centre=(-100, -25, 160), size=(120, 120, 140))
     table = pv.histograms(display)                       # {column name: [values per bin]}
+                                                         # (of the display in its own view)
     rows = pv.sweep(display, [{"pet_threshold": 2.0, "pet_peak": 10.0}, ...],
                     pet_range=(4.0, 15.0), csv_path="sweep.csv", plot_path="sweep.png")
 """
@@ -33,12 +34,38 @@ def plugin_path():
     return os.path.join(lib, "paraview-plugins", "DualVisibility", "DualVisibility.so")
 
 
+PLUGIN_NAME = "DualVisibility"
+
+
+def _plugin_loaded(information):
+    """Whether a vtkPVPluginsInformation lists the DualVisibility plugin as loaded. By name,
+    not by path: a relative and an absolute spelling, a symlink or an installed copy are the
+    same plugin, and loading it twice registers its proxies twice (ParaView then warns
+    "Proxy DualVisibilityVolume already exists. Replacing" and, while replacing the
+    sub-proxy, prints vtkSMProxyLink deprecation warnings on every Show)."""
+    if information is None:
+        return False
+    return any(information.GetPluginName(i) == PLUGIN_NAME and information.GetPluginLoaded(i)
+               for i in range(information.GetNumberOfPlugins()))
+
+
 def load_plugin(ns=None):
-    """Loads the plugin on the client and, when connected to a server, on the server too."""
+    """Loads the plugin on the client and, when connected to a server, on the server too;
+    where it is already loaded (PV_PLUGIN_PATH, the GUI's plugin manager, an earlier call),
+    it is not loaded again. Returns the path of the plugin library."""
     path = plugin_path()
-    simple.LoadPlugin(path, remote=False, ns=ns)
-    if servermanager.ActiveConnection and servermanager.ActiveConnection.IsRemote():
-        simple.LoadPlugin(path, remote=True, ns=ns)
+    manager = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager()
+    if not _plugin_loaded(manager.GetLocalInformation()):
+        simple.LoadPlugin(path, remote=False)
+    connection = servermanager.ActiveConnection
+    if connection and connection.IsRemote() and \
+            not _plugin_loaded(manager.GetRemoteInformation(connection.Session)):
+        simple.LoadPlugin(path, remote=True)
+    # Loads nothing: adds the plugin's constructors to paraview.simple (which this module
+    # uses) and to `ns`, also where the plugin was loaded before this call.
+    simple.LoadPlugins(remote=False)
+    if ns is not None:
+        simple.LoadPlugins(remote=False, ns=ns)
     return path
 
 
@@ -83,32 +110,44 @@ def apply_preset(lut, pwf, modality):
 
 def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True):
     """Shows `ct` (a source or an output port) with the Dual Visibility Volume representation,
-    with `pet` as its second volume; returns the display. With presets, both transfer
-    functions start from vtkPETCTTransferFunctionPresets."""
+    with `pet` as its second volume (None: the CT alone); returns the display. With presets,
+    both transfer functions start from vtkPETCTTransferFunctionPresets."""
     view = view or simple.GetActiveViewOrCreate("RenderView")
     ct_port, pet_port = ct, pet  # a source is its output port 0; OutputPort(s, n) another
     ct_port.UpdatePipeline()
-    pet_port.UpdatePipeline()
     ct_array = ct_array or _array_name(ct_port, "HU")
-    pet_array = pet_array or _array_name(pet_port, "SUV")
-    if ct_array == pet_array:
-        raise ValueError("CT and PET arrays are both named %r: ParaView keys colour maps by "
-                         "array name, so they would share one; rename one first" % ct_array)
+    if pet_port is not None:
+        pet_port.UpdatePipeline()
+        pet_array = pet_array or _array_name(pet_port, "SUV")
+        if ct_array == pet_array:
+            raise ValueError("CT and PET arrays are both named %r: ParaView keys colour maps "
+                             "by array name, so they would share one; rename one first"
+                             % ct_array)
     display = simple.Show(ct_port, view)
     display.SetRepresentationType(REPRESENTATION)
-    display.PETInput = pet_port
-    display.PETColorArrayName = ["POINTS", pet_array]
     simple.ColorBy(display, ("POINTS", ct_array))
     ct_lut = simple.GetColorTransferFunction(ct_array)
     ct_pwf = simple.GetOpacityTransferFunction(ct_array)
+    if presets:
+        display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT")
+    if pet_port is not None:
+        set_pet(display, pet_port, pet_array, presets)
+    return display
+
+
+def set_pet(display, pet, pet_array=None, presets=True):
+    """Gives a Dual Visibility Volume display `pet` (a source or an output port) as its second
+    volume, with ParaView's colour map and opacity function of the PET array."""
+    pet.UpdatePipeline()
+    pet_array = pet_array or _array_name(pet, "SUV")
+    display.PETInput = pet
+    display.PETColorArrayName = ["POINTS", pet_array]
     pet_lut = simple.GetColorTransferFunction(pet_array)
     pet_pwf = simple.GetOpacityTransferFunction(pet_array)
     display.PETLookupTable = pet_lut
     display.PETScalarOpacityFunction = pet_pwf
     if presets:
-        display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT")
         display.PETScalarOpacityUnitDistance = apply_preset(pet_lut, pet_pwf, "PET")
-    return display
 
 
 def _ct_bounds(display):
@@ -146,21 +185,43 @@ def set_clip_plane(display, index, origin, normal, enabled=True):
     setattr(display, "UseClipPlane%d" % index, 1 if enabled else 0)
 
 
-def histogram_source(display):
-    """The "Visibility Histograms" source on the display's CT: the pipeline's own (after a
-    state load, say), else a new one."""
+def view_of(display):
+    """The view that holds `display` (None if none does)."""
+    for view in simple.GetViews():
+        if display in getattr(view, "Representations", []):
+            return view
+    return None
+
+
+def histogram_source(display, view=None):
+    """The "Visibility Histograms" source of the display's CT in `view` (default: the view
+    that holds the display): the pipeline's own (after a state load, say), else a new one.
+    Histograms belong to a display in a view: two views of one CT have two sources."""
     ct = display.Input
-    for source in simple.GetSources().values():
-        if source.GetXMLName() == "VisibilityHistograms" and source.Input == ct:
+    view = view or view_of(display)
+    sources = [s for s in simple.GetSources().values()
+               if s.GetXMLName() == "VisibilityHistograms" and s.Input == ct]
+    for source in sources:
+        if source.View == view:
             return source
-    return simple.VisibilityHistograms(Input=ct)
+    # A source naming no view (an older state file) reports the CT's first display: the
+    # right one only where the CT is shown in one view.
+    shown_in = [v for v in simple.GetViews()
+                if any(getattr(r, "Input", None) == ct for r in getattr(v, "Representations", []))]
+    if len(shown_in) <= 1:
+        for source in sources:
+            if source.View is None:
+                return source
+    return simple.VisibilityHistograms(Input=ct, View=view)
 
 
-def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET", "SUV"))):
+def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET", "SUV")),
+                          view=None):
     """Line charts of the visibility fraction of each modality against its bin value, titled
-    and labelled in data units, fed by the live "Visibility Histograms" source. Returns the
-    chart views (placed in `layout` when given)."""
-    source = histogram_source(display)
+    and labelled in data units, fed by the live "Visibility Histograms" source of the display
+    in `view` (default: its own view). Returns the chart views (placed in `layout` when
+    given)."""
+    source = histogram_source(display, view)
     charts = []
     for modality, units in modalities:
         chart = simple.CreateView("XYChartView")
@@ -177,13 +238,27 @@ def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET"
     return charts
 
 
-def histogram_table(display, view=None):
-    """Renders the view, then fetches the histogram vtkTable to this process."""
-    simple.Render(view or simple.GetActiveView())
-    source = histogram_source(display)
+def fetch_table(source):
+    """The source's current histogram vtkTable, fetched to this process, without rendering."""
     source.MarkModified(source)
     source.UpdatePipeline()
     return servermanager.Fetch(source)
+
+
+def histogram_table(display, view=None):
+    """Renders the display's view (or `view`), then fetches the histogram vtkTable of the
+    display in that view to this process."""
+    view = view or view_of(display) or simple.GetActiveView()
+    simple.Render(view)
+    return fetch_table(histogram_source(display, view))
+
+
+def invalid_reason(table):
+    """The InvalidReason of a histogram table, or None where it is valid."""
+    reason = table.GetFieldData().GetAbstractArray("InvalidReason")
+    if reason is not None and table.GetNumberOfRows() == 0:
+        return reason.GetValue(0)
+    return None
 
 
 def table_columns(table):
@@ -196,9 +271,9 @@ def table_columns(table):
 def histograms(display, view=None):
     """The histograms after a render, as {column name: [values per bin]}; raises if invalid."""
     table = histogram_table(display, view)
-    reason = table.GetFieldData().GetAbstractArray("InvalidReason")
-    if reason is not None and table.GetNumberOfRows() == 0:
-        raise RuntimeError("visibility histograms invalid: " + reason.GetValue(0))
+    reason = invalid_reason(table)
+    if reason is not None:
+        raise RuntimeError("visibility histograms invalid: " + reason)
     return table_columns(table)
 
 
