@@ -2,4 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 //VTK::Matrices::Init
   // DualVisibility: the ROI cuboid test needs sample positions in the box frame.
-  g_dvTexToBox = dvWorldToBox * in_volumeMatrix[0] * in_textureDatasetMatrix[0];
+  // g_dataPos is in texel coordinates: in_cellToPoint[0] took it there from [0, 1] over the
+  // point bounds, which in_textureDatasetMatrix[0] maps to the dataset.
+  g_dvTexToBox = dvWorldToBox * in_volumeMatrix[0] * in_textureDatasetMatrix[0] *
+    inverse(in_cellToPoint[0]);

@@ -398,3 +398,21 @@ TEST(MapperHardening, NumberOfBinsOutOfRangeIsAnError)
   mapper->SetNumberOfBins(64);
   EXPECT_EQ(mapper->GetNumberOfBins(), 64);
 }
+
+// One volume (a CT alone) with a ROI cuboid: the box test must use the same frame as the
+// samples (texel coordinates there), or the counted region is off by up to half a voxel.
+TEST(MapperHardening, SingleVolumeROIMatchesTheCPU)
+{
+  TwoGrids grids(8.0, std::array<double, 3>{ 0, 0, 0 }.data());
+  GPUScene scene(grids.CT, nullptr, grids.CTProperty, nullptr, 96, 96, 1.0);
+  ViewBoth(scene.Camera);
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIBounds(-40, 5, -40, 40, -12, 40);
+  scene.Render();
+  ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << Reason(scene.Mapper);
+  const double g = scene.Mapper->GetTotalVisibility(0);
+  const double c = scene.Reference()->GetTotalVisibility(0);
+  std::cout << "single volume ROI: GPU " << g << " CPU " << c << "\n";
+  ASSERT_GT(c, 1.0);
+  EXPECT_NEAR(g, c, 0.01 * c);
+}
