@@ -8,6 +8,9 @@ paraview_add_plugin(DualVisibility
                       DualVisibility::Rendering
                       DualVisibility::Representation
                       DualVisibility::IO
-  SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityFilters.xml"
-                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityRepresentation.xml"
-                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityIO.xml")
+                      DualVisibility::Preprocessing
+  SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTPhantomSource.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTReaders.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTPreprocessing.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityVolumeRepresentation.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/VisibilityHistogramsSource.xml")

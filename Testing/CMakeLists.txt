@@ -81,6 +81,7 @@ set_tests_properties(Rendering.VolumeMapper.NoShaderStorageBuffers PROPERTIES
   ENVIRONMENT "DUALVISIBILITY_EXPECT_NO_SSBO=1;MESA_GL_VERSION_OVERRIDE=4.2;MESA_EXTENSION_OVERRIDE=-GL_ARB_shader_storage_buffer_object"
   FAIL_REGULAR_EXPRESSION "SKIPPED")
 add_subdirectory(IO)
+add_subdirectory(Preprocessing)
 
 # The installed tree alone: find_package(DualVisibility) from a downstream project, and
 # pvpython with the installed package and plugin.

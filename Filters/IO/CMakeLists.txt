@@ -3,10 +3,8 @@
 include("${CMAKE_CURRENT_SOURCE_DIR}/dualvisFindGDCM.cmake")
 
 set(classes
-  vtkCTBedRemoval
   vtkPatientFrameImageReader
-  vtkPETCTDICOMReader
-  vtkResamplePETToCTGrid)
+  vtkPETCTDICOMReader)
 
 set(sources
   dualvisDICOMFileWalker.cxx
@@ -19,13 +17,12 @@ set(sources
 set(nowrap_headers
   dualvisSUV.h)
 
-# GDCM and the sampling helpers stay inside the module. GDCM is used in dualvisDICOMSlice.cxx
+# GDCM stays inside the module: it is used in dualvisDICOMSlice.cxx
 # only; the file walker, the structure check and the series geometry are plain C++.
 set(private_headers
   dualvisDICOMFileWalker.h
   dualvisDICOMSlice.h
   dualvisDICOMStructureCheck.h
-  dualvisImageSampling.h
   dualvisSeriesGeometry.h)
 
 vtk_module_add_module(DualVisibility::IO

@@ -7,12 +7,11 @@ add_executable(DualVisibilityIOTests
   TestSUV.cxx
   TestPETCTDICOMReader.cxx
   TestSTS001.cxx
-  TestResamplePETToCTGrid.cxx
-  TestCTBedRemoval.cxx
   TestPatientFrameImageReader.cxx
   dualvisTestDICOM.cxx)
 target_link_libraries(DualVisibilityIOTests PRIVATE
-  DualVisibilityTestHelpers DualVisibility::IO DualVisibility::Filters gdcmMSFF
+  DualVisibilityTestHelpers DualVisibility::IO DualVisibility::Preprocessing DualVisibility::Filters
+  gdcmMSFF
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::IOImage GTest::gtest_main)
 target_compile_definitions(DualVisibilityIOTests PRIVATE

@@ -11,6 +11,7 @@ from vtkmodules import vtkCommonCore as _vtkCommonCore  # noqa: F401
 from .DualVisibilityFilters import *  # noqa: F401,F403
 from .DualVisibilityRendering import *  # noqa: F401,F403
 from .DualVisibilityIO import *  # noqa: F401,F403
+from .DualVisibilityPreprocessing import *  # noqa: F401,F403
 
 HISTOGRAM_COLUMNS = ("value", "visibility", "visibility fraction")
 

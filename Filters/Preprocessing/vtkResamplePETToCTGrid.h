@@ -26,10 +26,10 @@
 #ifndef vtkResamplePETToCTGrid_h
 #define vtkResamplePETToCTGrid_h
 
-#include "DualVisibilityIOModule.h"
+#include "DualVisibilityPreprocessingModule.h"
 #include "vtkImageAlgorithm.h"
 
-class DUALVISIBILITYIO_EXPORT vtkResamplePETToCTGrid : public vtkImageAlgorithm
+class DUALVISIBILITYPREPROCESSING_EXPORT vtkResamplePETToCTGrid : public vtkImageAlgorithm
 {
 public:
   static vtkResamplePETToCTGrid* New();

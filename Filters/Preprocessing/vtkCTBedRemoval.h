@@ -40,10 +40,10 @@
 #ifndef vtkCTBedRemoval_h
 #define vtkCTBedRemoval_h
 
-#include "DualVisibilityIOModule.h"
+#include "DualVisibilityPreprocessingModule.h"
 #include "vtkImageAlgorithm.h"
 
-class DUALVISIBILITYIO_EXPORT vtkCTBedRemoval : public vtkImageAlgorithm
+class DUALVISIBILITYPREPROCESSING_EXPORT vtkCTBedRemoval : public vtkImageAlgorithm
 {
 public:
   static vtkCTBedRemoval* New();
