@@ -44,14 +44,16 @@ option(DUALVISIBILITY_BUILD_PLUGIN "Build the ParaView plugin" ON)
 # Warnings for our own code only (VTK's headers are system headers).
 set(DUALVISIBILITY_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
-# --- VTK modules: Filters (CPU reference, phantom), IO (readers), Preprocessing, Rendering ---
+# --- VTK modules: Core (VTK-free), Filters (CPU reference, phantom), IO, Preprocessing, Rendering
 vtk_module_scan(
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Core/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/IO/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Preprocessing/vtk.module"
-  REQUEST_MODULES   DualVisibility::Filters
+  REQUEST_MODULES   DualVisibility::Core
+                    DualVisibility::Filters
                     DualVisibility::Rendering
                     DualVisibility::Representation
                     DualVisibility::IO

@@ -9,26 +9,18 @@ set(classes
 set(sources
   dualvisDICOMFileWalker.cxx
   dualvisDICOMSlice.cxx
-  dualvisDICOMStructureCheck.cxx
-  dualvisSeriesGeometry.cxx
-  dualvisSUV.cxx)
+  dualvisDICOMStructureCheck.cxx)
 
-# Plain C++ (no VTK classes): installed, not wrapped for Python.
-set(nowrap_headers
-  dualvisSUV.h)
-
-# GDCM stays inside the module: it is used in dualvisDICOMSlice.cxx
-# only; the file walker, the structure check and the series geometry are plain C++.
+# GDCM stays inside the module: it is used in dualvisDICOMSlice.cxx only. The SUV arithmetic,
+# the slice header and the series geometry are in the VTK-free core (Filters/Core/dualvis).
 set(private_headers
   dualvisDICOMFileWalker.h
   dualvisDICOMSlice.h
-  dualvisDICOMStructureCheck.h
-  dualvisSeriesGeometry.h)
+  dualvisDICOMStructureCheck.h)
 
 vtk_module_add_module(DualVisibility::IO
   CLASSES         ${classes}
   SOURCES         ${sources}
-  NOWRAP_HEADERS  ${nowrap_headers}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DualVisibility::IO
   PRIVATE

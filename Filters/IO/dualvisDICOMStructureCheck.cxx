@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "dualvisDICOMStructureCheck.h"
 
-#include "dualvisSUV.h" // TrimDICOMValue
+#include "dualvis/SUV.h" // TrimDICOMValue
 
 #include <cctype>
 #include <cstring>

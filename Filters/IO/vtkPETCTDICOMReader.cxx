@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPETCTDICOMReader.h"
 
+#include "dualvis/SUV.h"
+#include "dualvis/SeriesGeometry.h"
 #include "dualvisDICOMFileWalker.h"
 #include "dualvisDICOMSlice.h"
-#include "dualvisSUV.h"
-#include "dualvisSeriesGeometry.h"
 
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>

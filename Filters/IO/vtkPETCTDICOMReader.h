@@ -49,7 +49,7 @@
  *   names the file and the tag. CT: "HU". PET (Modality PT): "SUV" (ConvertPETToSUV, default)
  *   or the rescaled activity ("Activity", in the file's Units). Other modalities: the
  *   rescaled values.
- * - SUV: see dualvisSUV.h (body weight by default; lean body mass or body surface area;
+ * - SUV: see dualvis/SUV.h (body weight by default; lean body mass or body surface area;
  *   decay correction START or ADMIN; Units BQML, Philips CNTS, GML). A missing tag is an
  *   error that names it, unless the value is set on the reader (PatientWeight, ...). The
  *   factor is in the field data ("SUVFactor") and from GetSUVFactor().

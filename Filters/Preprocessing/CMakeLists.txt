@@ -4,11 +4,7 @@ set(classes
   vtkCTBedRemoval
   vtkResamplePETToCTGrid)
 
-set(private_headers
-  dualvisImageSampling.h)
-
 vtk_module_add_module(DualVisibility::Preprocessing
-  CLASSES         ${classes}
-  PRIVATE_HEADERS ${private_headers})
+  CLASSES         ${classes})
 vtk_module_compile_options(DualVisibility::Preprocessing
   PRIVATE ${DUALVISIBILITY_WARNINGS})

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCTBedRemoval.h"
 
-#include "dualvisImageSampling.h"
+#include "dualvis/ImageGrid.h"
+#include "dualvis/TrilinearSampler.h"
+#include "dualvisImageGrid.h"
 #include "dualvisParallel.h"
 #include "dualvisPipeline.h"
 
@@ -369,14 +371,17 @@ int vtkCTBedRemoval::RequestData(
   {
     vtkDataArray* bedScalars = bed->GetPointData()->GetScalars();
     std::vector<float> table;
-    dualvis::IndexMap map;
-    if (!bedScalars || !ToFloat(bedScalars, table) || !dualvis::MakeIndexMap(ct, bed, map))
+    dualvis::ImageGrid ctGrid, bedGrid;
+    if (!bedScalars || !ToFloat(bedScalars, table) || !dualvis::MakeImageGrid(bed, bedGrid) ||
+      !dualvis::MakeImageGrid(ct, ctGrid))
     {
       vtkErrorMacro(<< "the bed template (port 1) has no usable scalars or geometry");
       return 0;
     }
-    int bedDims[3];
-    bed->GetDimensions(bedDims);
+    const dualvis::IndexMap map = dualvis::IndexMap::Between(ctGrid, bedGrid);
+    // Within half a voxel of the template's outermost samples: the edge value; further out,
+    // air (-1000 HU).
+    const dualvis::TrilinearSampler<float> bedSampler(table.data(), bedGrid);
     const vtkIdType nx = dims[0], ny = dims[1];
     std::vector<vtkIdType> removedPerSlice(static_cast<std::size_t>(dims[2]), 0);
     dualvis::ParallelFor(0, dims[2],
@@ -395,7 +400,8 @@ int vtkCTBedRemoval::RequestData(
                 continue;
               }
               map.Apply(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k), q);
-              if (dualvis::SampleTrilinear(table.data(), bedDims, q, -1000.0, 0.5) > threshold)
+              double hu;
+              if ((bedSampler.SampleAtIndex(q, hu, 0.5) ? hu : -1000.0) > threshold)
               {
                 candidates[id] = 0;
                 ++removedPerSlice[k];

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkResamplePETToCTGrid.h"
 
-#include "dualvisImageSampling.h"
+#include "dualvis/ImageGrid.h"
+#include "dualvis/TrilinearSampler.h"
+#include "dualvisImageGrid.h"
 #include "dualvisParallel.h"
 #include "dualvisPipeline.h"
 
@@ -32,9 +34,10 @@ std::string FieldString(vtkImageData* image, const char* name)
 }
 
 template <typename T>
-void Resample(const T* pet, const int petDims[3], const dualvis::IndexMap& map,
+void Resample(const T* pet, const dualvis::ImageGrid& petGrid, const dualvis::IndexMap& map,
   const int outDims[3], double outside, float* out)
 {
+  const dualvis::TrilinearSampler<T> sampler(pet, petGrid);
   const vtkIdType nx = outDims[0], ny = outDims[1];
   dualvis::ParallelFor(0, outDims[2],
     [&](vtkIdType k0, vtkIdType k1)
@@ -50,7 +53,8 @@ void Resample(const T* pet, const int petDims[3], const dualvis::IndexMap& map,
             map.Apply(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k), q);
             // Within half a voxel of the outermost samples (the voxels' own extent): the edge
             // value.
-            row[i] = static_cast<float>(dualvis::SampleTrilinear(pet, petDims, q, outside, 0.5));
+            double value;
+            row[i] = static_cast<float>(sampler.SampleAtIndex(q, value, 0.5) ? value : outside);
           }
         }
       }
@@ -132,14 +136,19 @@ int vtkResamplePETToCTGrid::RequestData(
   out->SetName(scalars->GetName() ? scalars->GetName() : "SUV");
   output->GetFieldData()->ShallowCopy(pet->GetFieldData());
 
-  dualvis::IndexMap map;
-  if (!dualvis::MakeIndexMap(output, pet, map))
+  dualvis::ImageGrid petGrid, outGrid;
+  if (!dualvis::MakeImageGrid(pet, petGrid))
   {
     vtkErrorMacro(<< "the PET's direction matrix is singular or a spacing is zero");
     return 0;
   }
-  int petDims[3], outDims[3];
-  pet->GetDimensions(petDims);
+  if (!dualvis::MakeImageGrid(output, outGrid))
+  {
+    vtkErrorMacro(<< "the CT's direction matrix is singular or a spacing is zero");
+    return 0;
+  }
+  const dualvis::IndexMap map = dualvis::IndexMap::Between(outGrid, petGrid);
+  int outDims[3];
   output->GetDimensions(outDims);
 
   std::vector<float> firstComponent;
@@ -152,13 +161,13 @@ int vtkResamplePETToCTGrid::RequestData(
     {
       firstComponent[static_cast<std::size_t>(i)] = static_cast<float>(scalars->GetComponent(i, 0));
     }
-    Resample(firstComponent.data(), petDims, map, outDims, this->OutsideValue, out->GetPointer(0));
+    Resample(firstComponent.data(), petGrid, map, outDims, this->OutsideValue, out->GetPointer(0));
   }
   else
   {
     switch (scalars->GetDataType())
     {
-      vtkTemplateMacro(Resample(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), petDims,
+      vtkTemplateMacro(Resample(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), petGrid,
         map, outDims, this->OutsideValue, out->GetPointer(0)));
       default:
         vtkErrorMacro(<< "PET scalars of type " << scalars->GetDataTypeAsString()

@@ -4,7 +4,6 @@
 include("${PROJECT_SOURCE_DIR}/Filters/IO/dualvisFindGDCM.cmake")
 
 add_executable(DualVisibilityIOTests
-  TestSUV.cxx
   TestPETCTDICOMReader.cxx
   TestSTS001.cxx
   TestPatientFrameImageReader.cxx

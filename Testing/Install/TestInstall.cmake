@@ -22,7 +22,9 @@ foreach (file IN ITEMS
     lib/python3/site-packages/dualvisibility/__init__.py
     lib/python3/site-packages/dualvisibility/pv.py
     lib/paraview-plugins/DualVisibility/DualVisibility.so
-    include/dualvisibility/dualvis/VisibilityMath.h)
+    include/dualvisibility/dualvis/VisibilityMath.h
+    include/dualvisibility/dualvis/VisibilityRayCaster.h
+    include/dualvisibility/dualvis/DualVisibilityCoreModule.h)
   if (NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "not installed: ${file}")
   endif ()

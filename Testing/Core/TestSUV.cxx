@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 // SPDX-License-Identifier: BSD-3-Clause
-// SUV arithmetic (dualvisSUV.h, no VTK): DICOM times, body-weight SUV with decay to the series
+// SUV arithmetic (dualvis/SUV.h, no VTK): DICOM times, body-weight SUV with decay to the series
 // start or none for ADMIN, lean body mass and body surface area, CNTS and GML units, and a
 // message naming the tag for every missing or wrong input.
-#include "dualvisSUV.h"
+#include "dualvis/SUV.h"
 
 #include <gtest/gtest.h>
 

@@ -16,10 +16,10 @@
 // Units CNTS: Philips' private activity concentration scale factor (7053,1009) turns counts
 // into Bq/ml, or the private SUV scale factor (7053,1000) gives body-weight SUV directly.
 // Units GML: the values are body-weight SUV already.
-#ifndef dualvisSUV_h
-#define dualvisSUV_h
+#ifndef dualvis_SUV_h
+#define dualvis_SUV_h
 
-#include "DualVisibilityIOModule.h"
+#include "DualVisibilityCoreModule.h"
 
 #include <limits>
 #include <string>
@@ -37,7 +37,7 @@ enum class SUVNormalization
 };
 
 /// A short name ("BodyWeight", ...) for field data and messages.
-DUALVISIBILITYIO_EXPORT const char* SUVNormalizationName(SUVNormalization type);
+DUALVISIBILITYCORE_EXPORT const char* SUVNormalizationName(SUVNormalization type);
 
 /// The tags that SUV needs, as strings from the file ("" where absent). Numbers are DICOM
 /// DS strings; dates DA (YYYYMMDD), times TM (HHMMSS.FFFFFF), date-times DT.
@@ -91,29 +91,29 @@ struct SUVResult
 };
 
 /// Computes the factor for @a type from @a tags, with @a overrides taking precedence.
-DUALVISIBILITYIO_EXPORT SUVResult ComputeSUVFactor(
+DUALVISIBILITYCORE_EXPORT SUVResult ComputeSUVFactor(
   const PETTags& tags, SUVNormalization type, const PETOverrides& overrides = PETOverrides());
 
 /// Lean body mass (kg) from weight (kg), height (m) and sex ('M'/'F'); NaN if unknown sex.
-DUALVISIBILITYIO_EXPORT double LeanBodyMass(
+DUALVISIBILITYCORE_EXPORT double LeanBodyMass(
   double weightKg, double heightM, char sex, SUVNormalization formula);
 
 /// Body surface area (m^2), Du Bois and Du Bois.
-DUALVISIBILITYIO_EXPORT double BodySurfaceArea(double weightKg, double heightM);
+DUALVISIBILITYCORE_EXPORT double BodySurfaceArea(double weightKg, double heightM);
 
 /// Seconds since 1970-01-01 of a DICOM date (YYYYMMDD) and time (HHMMSS.FFFFFF, HH:MM:SS,
 /// HHMM or HH). NaN if either does not parse. An empty date counts as 1970-01-01.
-DUALVISIBILITYIO_EXPORT double DICOMDateTimeToSeconds(
+DUALVISIBILITYCORE_EXPORT double DICOMDateTimeToSeconds(
   const std::string& date, const std::string& time);
 
 /// The same for a DICOM DT value (YYYYMMDDHHMMSS.FFFFFF, an optional &ZZXX offset ignored).
-DUALVISIBILITYIO_EXPORT double DICOMDateTimeToSeconds(const std::string& dateTime);
+DUALVISIBILITYCORE_EXPORT double DICOMDateTimeToSeconds(const std::string& dateTime);
 
 /// A DS string as a number; NaN when empty or not a number.
-DUALVISIBILITYIO_EXPORT double ParseDecimalString(const std::string& value);
+DUALVISIBILITYCORE_EXPORT double ParseDecimalString(const std::string& value);
 
 /// A DICOM text value without the spaces and NULs it is padded with.
-DUALVISIBILITYIO_EXPORT std::string TrimDICOMValue(const std::string& value);
+DUALVISIBILITYCORE_EXPORT std::string TrimDICOMValue(const std::string& value);
 
 } // namespace dualvis
 

@@ -1,12 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Private to DualVisibility::IO: the volume that a set of slices of one series makes, in
-// plain C++ (no GDCM, no VTK): sort along the slice normal, spacing from the positions, and
-// the checks for tilt, missing, duplicated and uneven slices.
-#ifndef dualvisSeriesGeometry_h
-#define dualvisSeriesGeometry_h
+// The volume that a set of slices of one DICOM series makes, in plain C++ (no GDCM, no VTK):
+// sort along the slice normal, spacing from the positions, and the checks for tilt, missing,
+// duplicated and uneven slices.
+#ifndef dualvis_SeriesGeometry_h
+#define dualvis_SeriesGeometry_h
 
-#include "dualvisDICOMSlice.h"
+#include "DualVisibilityCoreModule.h"
+#include "dualvis/DICOMSliceHeader.h"
 
 #include <cstddef>
 #include <string>
@@ -37,7 +38,7 @@ struct SeriesGeometry
 /// duplicate positions and gaps over 1.5 x the median (missing slices). The volume uses the
 /// mean gap; where that places a slice more than @a positionTolerance x the mean gap from its
 /// recorded position (MaxPositionDeviation), Warning says so. Gap figures are filled either way.
-SeriesGeometry ComputeSeriesGeometry(
+DUALVISIBILITYCORE_EXPORT SeriesGeometry ComputeSeriesGeometry(
   const std::vector<SliceHeader>& slices, double positionTolerance);
 
 } // namespace dicom

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "dualvisSUV.h"
+#include "dualvis/SUV.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "dualvisSeriesGeometry.h"
+#include "dualvis/SeriesGeometry.h"
 
 #include <algorithm>
 #include <cmath>

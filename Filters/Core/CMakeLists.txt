@@ -1,0 +1,35 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
+#
+# DualVisibility::Core: the method's math in plain C++ (namespace dualvis), with no VTK
+# dependency and not wrapped; the VTK classes of Filters, Preprocessing, IO and Rendering wrap
+# it. Headers keep their folder: code includes "dualvis/VisibilityMath.h" (installed in
+# include/dualvisibility/dualvis/). Testing/Core links this module and GoogleTest only.
+
+# VTK 9.2 makes every module's export header include "vtkABINamespace.h", a VTK header. The
+# core does not depend on VTK, so its export header must not (VTK's own switch, per directory).
+set(_vtk_module_no_namespace_abi_mangling ON)
+
+set(sources
+  dualvis/ImageGrid.cxx
+  dualvis/SeriesGeometry.cxx
+  dualvis/SUV.cxx
+  dualvis/VisibilityRayCaster.cxx)
+
+set(headers
+  dualvis/DICOMSliceHeader.h
+  dualvis/HistogramSettings.h
+  dualvis/ImageGrid.h
+  dualvis/SeriesGeometry.h
+  dualvis/SUV.h
+  dualvis/TransferFunctionTable.h
+  dualvis/TrilinearSampler.h
+  dualvis/VisibilityMath.h
+  dualvis/VisibilityRayCaster.h)
+
+vtk_module_add_module(DualVisibility::Core
+  SOURCES        ${sources}
+  HEADERS        ${headers}
+  HEADERS_SUBDIR "dualvis")
+vtk_module_compile_options(DualVisibility::Core
+  PRIVATE ${DUALVISIBILITY_WARNINGS})

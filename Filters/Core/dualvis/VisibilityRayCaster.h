@@ -1,0 +1,141 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The CPU ray-cast kernel of the visibility histograms (DESIGN.md section 1), in plain C++:
+// one ray at a time through up to four volumes sampled in world coordinates. The VTK class
+// vtkDualVisibilityHistogramFilter turns its inputs, camera and transfer functions into this
+// and casts the image's rows on vtkSMPTools threads.
+#ifndef dualvis_VisibilityRayCaster_h
+#define dualvis_VisibilityRayCaster_h
+
+#include "DualVisibilityCoreModule.h"
+#include "dualvis/TransferFunctionTable.h"
+#include "dualvis/TrilinearSampler.h"
+#include "dualvis/VisibilityMath.h"
+
+#include <vector>
+
+namespace dualvis
+{
+
+/// One volume as the ray caster sees it: its scalars, transfer functions and bins.
+struct RayCastVolume
+{
+  /// Float scalars; differences between neighbours in float too.
+  using SamplerType = TrilinearSampler<float, float>;
+  SamplerType Sampler;
+  TransferFunctionTable TransferFunction;
+  HistogramBinning Binning;
+};
+
+/// A clip plane: keeps the points p with Normal . (p - Origin) >= 0 (Normal of unit length).
+struct ClipPlane
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Normal[3] = { 0, 0, 1 };
+};
+
+/// The ROI cuboid: while enabled, only samples inside it are counted (all are drawn).
+struct ROICuboid
+{
+  bool Enabled = false;
+  bool Empty = false;                      ///< min > max on an axis: nothing is inside
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< xmin, xmax, ymin, ymax, zmin, zmax, box frame
+  /// World to box frame, row-major 4x4.
+  double WorldToBox[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+  /// Whether world point @a p lies in the box (faces included); ignores Empty.
+  bool Contains(const double p[3]) const
+  {
+    double q[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      q[r] = p[0] * this->WorldToBox[4 * r] + p[1] * this->WorldToBox[4 * r + 1] +
+        p[2] * this->WorldToBox[4 * r + 2] + this->WorldToBox[4 * r + 3];
+    }
+    return q[0] >= this->Bounds[0] && q[0] <= this->Bounds[1] && q[1] >= this->Bounds[2] &&
+      q[1] <= this->Bounds[3] && q[2] >= this->Bounds[4] && q[2] <= this->Bounds[5];
+  }
+};
+
+/// A viewing ray from Origin (on the near plane) along the unit Direction, Length long (to
+/// the far plane).
+struct Ray
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Direction[3] = { 0, 0, -1 };
+  double Length = 0.0;
+};
+
+/// The ray of pixel (@a column, @a row) of a @a width x @a height image (row 0 at the bottom):
+/// through the pixel's centre from the near to the far plane of @a ndcToWorld (row-major,
+/// the inverse of the camera's world-to-NDC matrix, NDC depth -1 to 1).
+DUALVISIBILITYCORE_EXPORT Ray PixelRay(
+  const double ndcToWorld[16], int column, int row, int width, int height);
+
+/// What a ray composites: colour (premultiplied by alpha) and alpha.
+struct RayResult
+{
+  double Color[3] = { 0, 0, 0 };
+  double Alpha = 0.0;
+};
+
+/// Casts rays front to back through the volumes, as VTK's GPU ray caster does with jittering
+/// off, and adds each sample's visibility to its modality's histogram:
+///
+///     visibility = a * (1 - A),  A <- A + (1 - A) * a,  VH_m[bin(s)] += visibility
+///
+/// A ray runs where it is inside the union of the volumes' point bounds, within its length,
+/// on the kept side of every clip plane. The first sample is one SampleDistance past the
+/// entry, the last at or before the exit. At each position the volumes are sampled in the
+/// order they were added (CT, then PET); a volume counts only inside its own point bounds,
+/// and a sample touching a NaN or infinite scalar, or of opacity 0, is skipped. Colour is
+/// composited with the same weights. The ROI box is tested once per position. With early
+/// termination a ray stops after the position where A exceeds EarlyTerminationAlpha.
+class DUALVISIBILITYCORE_EXPORT VisibilityRayCaster
+{
+public:
+  static constexpr int MaximumNumberOfVolumes = 4;
+
+  /// Adds the next volume; false (nothing added) beyond MaximumNumberOfVolumes.
+  bool AddVolume(const RayCastVolume& volume);
+  int GetNumberOfVolumes() const { return static_cast<int>(this->Volumes.size()); }
+  const RayCastVolume& GetVolume(int index) const { return this->Volumes[index]; }
+
+  /// Adds a clip plane, its normal made unit; false (nothing added) for a zero normal.
+  bool AddClipPlane(const double origin[3], const double normal[3]);
+  int GetNumberOfClipPlanes() const { return static_cast<int>(this->ClipPlanes.size()); }
+
+  ///@{
+  /// The ROI cuboid. Default: disabled.
+  void SetROI(const ROICuboid& roi) { this->ROI = roi; }
+  const ROICuboid& GetROI() const { return this->ROI; }
+  ///@}
+
+  ///@{
+  /// World distance between samples. Default 1. Must be positive.
+  void SetSampleDistance(double distance) { this->SampleDistance = distance; }
+  double GetSampleDistance() const { return this->SampleDistance; }
+  ///@}
+
+  ///@{
+  /// Stop a ray once its alpha exceeds EarlyTerminationAlpha. Default on.
+  void SetEarlyRayTermination(bool on) { this->EarlyRayTermination = on; }
+  bool GetEarlyRayTermination() const { return this->EarlyRayTermination; }
+  ///@}
+
+  /// Casts @a ray; adds to @a histograms[m] (one per volume, each with its volume's number of
+  /// bins) the visibility of volume m's counted samples. Safe to call from several threads
+  /// with histograms of their own.
+  RayResult Cast(const Ray& ray, VisibilityHistogram* histograms) const;
+
+private:
+  std::vector<RayCastVolume> Volumes;
+  std::vector<ClipPlane> ClipPlanes;
+  ROICuboid ROI;
+  double SampleDistance = 1.0;
+  bool EarlyRayTermination = true;
+};
+
+} // namespace dualvis
+
+#endif
