@@ -6,11 +6,13 @@ set(classes
   vtkPETCTTransferFunctionPresets)
 
 set(sources
-  dualvisHistogramTable.cxx)
+  dualvisHistogramTable.cxx
+  dualvisTransferFunctionCheck.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
 set(nowrap_headers
   dualvisHistogramTable.h
+  dualvisTransferFunctionCheck.h
   dualvisParallel.h
   dualvisPipeline.h)
 

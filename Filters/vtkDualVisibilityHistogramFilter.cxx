@@ -4,6 +4,7 @@
 
 #include "dualvis/VisibilityMath.h"
 #include "dualvisHistogramTable.h"
+#include "dualvisTransferFunctionCheck.h"
 #include "dualvisParallel.h"
 #include "dualvisPipeline.h"
 
@@ -697,6 +698,12 @@ int vtkDualVisibilityHistogramFilter::RequestData(
     if (!(property->GetScalarOpacityUnitDistance(0) > 0.0))
     {
       vtkErrorMacro(<< name << " scalar opacity unit distance must be positive.");
+      return 0;
+    }
+    const std::string badFunction = dualvis::FindNonFiniteTransferFunctionPoint(property, name);
+    if (!badFunction.empty())
+    {
+      vtkErrorMacro(<< "The histograms cannot be computed: " << badFunction << ".");
       return 0;
     }
     VolumeScalars& vs = scalars[m];

@@ -6,6 +6,7 @@
 #include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
 #include "dualvisShaderHooks.h"
+#include "dualvisTransferFunctionCheck.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
@@ -389,6 +390,16 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
     }
   }
   auto* multi = vtkMultiVolume::SafeDownCast(vol);
+  for (int port = 0; port < inputs; ++port)
+  {
+    vtkVolume* volume = multiMode ? multi->GetVolume(port) : vol;
+    const std::string badFunction = dualvis::FindNonFiniteTransferFunctionPoint(
+      volume ? volume->GetProperty() : nullptr, internal.ModalityNames[port]);
+    if (!badFunction.empty())
+    {
+      return badFunction;
+    }
+  }
   if (multiMode &&
     multi->GetVolume(0)->GetProperty()->HasGradientOpacity() !=
       multi->GetVolume(1)->GetProperty()->HasGradientOpacity())

@@ -571,11 +571,6 @@ TEST(HistogramFilterBadInput, NoInput)
 
 TEST(HistogramFilterBadInput, Messages)
 {
-  struct Case
-  {
-    const char* What;
-    std::string Expected; // fragment of the error
-  };
   const int dims[3] = { 8, 8, 8 };
   const double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 }, centre[3] = { 3.5, 3.5, 3.5 };
   const double position[3] = { 3.5, 3.5, 50 }, focal[3] = { 3.5, 3.5, 0 }, up[3] = { 0, 1, 0 };
@@ -611,6 +606,13 @@ TEST(HistogramFilterBadInput, Messages)
     });
   run("zero bins", "NumberOfBins",
     [](vtkDualVisibilityHistogramFilter* f) { f->SetNumberOfBins(0); });
+  // A transfer function built from GetScalarRange() of an image with one +Inf voxel.
+  run("transfer function point at inf", "CT scalar opacity transfer function has a point at",
+    [](vtkDualVisibilityHistogramFilter* f)
+    {
+      f->GetVolumeProperty(0)->GetScalarOpacity()->AddPoint(
+        std::numeric_limits<double>::infinity(), 1.0);
+    });
   run("no camera", "camera", [](vtkDualVisibilityHistogramFilter* f) { f->SetCamera(nullptr); });
   run("no property", "No volume property",
     [](vtkDualVisibilityHistogramFilter* f) { f->SetVolumeProperty(0, nullptr); });
@@ -638,30 +640,56 @@ TEST(HistogramFilterBadInput, Messages)
     });
 }
 
+namespace
+{
+// A 32^3 ramp (0 to 100 along the memory order) seen in perspective from +z, on which voxels
+// are made NaN or infinite.
+struct BadVoxelScene
+{
+  BadVoxelScene()
+  {
+    const int n = 32;
+    this->Image->SetDimensions(n, n, n);
+    this->Values->SetNumberOfTuples(n * n * n);
+    for (vtkIdType i = 0; i < n * n * n; ++i)
+    {
+      this->Values->SetValue(i, static_cast<float>(100.0 * i / (n * n * n - 1)));
+    }
+    this->Image->GetPointData()->SetScalars(this->Values);
+    this->Messages->Observe(this->Filter);
+    this->Filter->SetFirstVolumeData(this->Image);
+    this->Filter->SetVolumeProperty(0, MakeRampProperty(0, 100, 0.5));
+    const double position[3] = { 15.5, 15.5, 100 }, focal[3] = { 15.5, 15.5, 15.5 },
+                 up[3] = { 0, 1, 0 };
+    this->Filter->SetCamera(MakeCamera(position, focal, up, false, 30, 1, 200));
+    this->Filter->SetImageSize(64, 64);
+  }
+  void SetVoxel(vtkIdType index, float value)
+  {
+    this->Values->SetValue(index, value);
+    this->Values->Modified();
+  }
+
+  vtkNew<vtkImageData> Image;
+  vtkNew<vtkFloatArray> Values;
+  vtkNew<vtkDualVisibilityHistogramFilter> Filter;
+  vtkNew<MessageRecorder> Messages;
+};
+} // namespace
+
 TEST(HistogramFilterBadInput, NaNValuesAreWarnedAboutAndNotCounted)
 {
-  const int dims[3] = { 16, 16, 16 };
-  const double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 }, centre[3] = { 7.5, 7.5, 7.5 };
-  auto ball = MakeBallVolume(dims, spacing, origin, centre, 6, 100, 0);
-  vtkNew<vtkDualVisibilityHistogramFilter> filter;
-  vtkNew<MessageRecorder> messages;
-  messages->Observe(filter);
-  filter->SetFirstVolumeData(ball);
-  filter->SetVolumeProperty(0, MakeRampProperty(0, 100, 0.2));
-  const double position[3] = { 7.5, 7.5, 50 }, focal[3] = { 7.5, 7.5, 0 }, up[3] = { 0, 1, 0 };
-  filter->SetCamera(MakeCamera(position, focal, up, true, 8, 1, 100));
-  filter->SetImageSize(32, 32);
+  BadVoxelScene scene;
+  vtkDualVisibilityHistogramFilter* filter = scene.Filter;
   filter->Update();
   const double clean = filter->GetTotalVisibility(0);
 
-  auto* values = vtkFloatArray::SafeDownCast(ball->GetPointData()->GetScalars());
-  for (vtkIdType i = 0; i < values->GetNumberOfValues(); i += 37)
+  for (vtkIdType i = 0; i < scene.Image->GetNumberOfPoints(); i += 37)
   {
-    values->SetValue(i, std::numeric_limits<float>::quiet_NaN());
+    scene.SetVoxel(i, std::numeric_limits<float>::quiet_NaN());
   }
-  values->Modified();
   filter->Update();
-  EXPECT_TRUE(messages->HasWarning("NaN")) << messages->Summary();
+  EXPECT_TRUE(scene.Messages->HasWarning("NaN")) << scene.Messages->Summary();
   vtkTable* table = filter->GetHistogramTable();
   ASSERT_GT(table->GetNumberOfRows(), 0);
   for (const char* column : { "CT value", "CT visibility", "CT visibility fraction" })
@@ -676,36 +704,33 @@ TEST(HistogramFilterBadInput, NaNValuesAreWarnedAboutAndNotCounted)
   EXPECT_NEAR(filter->GetTotalVisibility(0), filter->GetTotalAlpha(), 1e-6 * 1024);
 }
 
-// One +Inf voxel crashed the CPU reference (its bin index came from casting +inf to int);
+// One +Inf voxel at the far corner of a cell makes the trilinear sample +Inf (no Inf - Inf
+// on the way); its bin index came from casting +inf to int, and the CPU reference crashed.
 // -Inf and NaN are covered too. Samples touching them are transparent, as for NaN.
 TEST(HistogramFilterBadInput, InfiniteVoxelsAreNotCounted)
 {
-  for (float bad : { std::numeric_limits<float>::infinity(),
-         -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN() })
+  const vtkIdType middle = 16 + 32 * (16 + 32 * 16), lastCorner = 32 * 32 * 32 - 1;
+  for (vtkIdType voxel : { middle, lastCorner })
   {
-    const int dims[3] = { 16, 16, 16 };
-    const double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 }, centre[3] = { 7.5, 7.5, 7.5 };
-    auto ball = MakeBallVolume(dims, spacing, origin, centre, 6, 100, 0);
-    vtkNew<vtkDualVisibilityHistogramFilter> filter;
-    vtkNew<MessageRecorder> messages;
-    messages->Observe(filter);
-    filter->SetFirstVolumeData(ball);
-    filter->SetVolumeProperty(0, MakeRampProperty(0, 100, 0.2));
-    const double position[3] = { 7.5, 7.5, 50 }, focal[3] = { 7.5, 7.5, 0 }, up[3] = { 0, 1, 0 };
-    filter->SetCamera(MakeCamera(position, focal, up, true, 8, 1, 100));
-    filter->SetImageSize(32, 32);
-    filter->EarlyRayTerminationOff();
-    filter->Update();
-    const double clean = filter->GetTotalVisibility(0);
+    for (float bad : { std::numeric_limits<float>::infinity(),
+           -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN() })
+    {
+      BadVoxelScene scene;
+      vtkDualVisibilityHistogramFilter* filter = scene.Filter;
+      filter->EarlyRayTerminationOff();
+      filter->Update();
+      const double clean = filter->GetTotalVisibility(0);
 
-    auto* values = vtkFloatArray::SafeDownCast(ball->GetPointData()->GetScalars());
-    values->SetValue(7 + 16 * (7 + 16 * 7), bad); // one voxel in the middle of the ball
-    values->Modified();
-    filter->Update();
-    EXPECT_TRUE(messages->HasWarning("NaN or infinite")) << bad << "\n" << messages->Summary();
-    ASSERT_GT(filter->GetHistogramTable()->GetNumberOfRows(), 0) << bad;
-    EXPECT_TRUE(std::isfinite(ColumnSum(filter->GetHistogramTable(), "CT visibility"))) << bad;
-    EXPECT_GT(filter->GetTotalVisibility(0), 0.5 * clean) << bad;
-    EXPECT_NEAR(filter->GetTotalVisibility(0), filter->GetTotalAlpha(), 1e-6 * 1024) << bad;
+      scene.SetVoxel(voxel, bad);
+      filter->Update();
+      EXPECT_TRUE(scene.Messages->HasWarning("NaN or infinite")) << bad << " at " << voxel << "\n"
+                                                                 << scene.Messages->Summary();
+      ASSERT_GT(filter->GetHistogramTable()->GetNumberOfRows(), 0) << bad << " at " << voxel;
+      EXPECT_TRUE(std::isfinite(ColumnSum(filter->GetHistogramTable(), "CT visibility")))
+        << bad << " at " << voxel;
+      EXPECT_GT(filter->GetTotalVisibility(0), 0.5 * clean) << bad << " at " << voxel;
+      EXPECT_NEAR(filter->GetTotalVisibility(0), filter->GetTotalAlpha(), 1e-6 * 1024)
+        << bad << " at " << voxel;
+    }
   }
 }

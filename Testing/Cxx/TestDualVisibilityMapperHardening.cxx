@@ -11,12 +11,14 @@
 
 #include <vtkCamera.h>
 #include <vtkCharArray.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMultiVolume.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
@@ -87,6 +89,20 @@ void ExpectBothMatchTheCPU(GPUScene& scene, const char* what, double tolerance =
     ASSERT_GT(c, 1.0) << what << ": the scene must show both volumes";
     EXPECT_NEAR(g, c, tolerance * c) << what << ", " << gpu->GetModalityName(m);
   }
+}
+
+// The CPU reference's total for one volume drawn alone, as the scene's camera sees it.
+double CPUTotalAlone(
+  GPUScene& scene, vtkImageData* image, vtkVolumeProperty* property, int width, int height)
+{
+  vtkNew<vtkDualVisibilityHistogramFilter> cpu;
+  cpu->SetFirstVolumeData(image);
+  cpu->SetVolumeProperty(0, property);
+  cpu->SetSampleDistance(1.0);
+  cpu->SetCamera(scene.Camera);
+  cpu->SetImageSize(width, height);
+  cpu->Update();
+  return cpu->GetTotalVisibility(0);
 }
 
 std::string Reason(vtkDualVisibilityVolumeMapper* mapper)
@@ -182,15 +198,8 @@ TEST(MapperHardening, MultiVolumeWithOnlyTheFirstInput)
   if (scene.Mapper->GetHistogramsValid())
   {
     // Then it must be the CT alone, as the CPU reference counts it.
-    vtkNew<vtkDualVisibilityHistogramFilter> cpu;
-    cpu->SetFirstVolumeData(grids.CT);
-    cpu->SetVolumeProperty(0, grids.CTProperty);
-    cpu->SetSampleDistance(1.0);
-    cpu->SetCamera(scene.Camera);
-    cpu->SetImageSize(96, 96);
-    cpu->Update();
-    EXPECT_NEAR(scene.Mapper->GetTotalVisibility(0), cpu->GetTotalVisibility(0),
-      0.01 * cpu->GetTotalVisibility(0));
+    const double cpu = CPUTotalAlone(scene, grids.CT, grids.CTProperty, 96, 96);
+    EXPECT_NEAR(scene.Mapper->GetTotalVisibility(0), cpu, 0.01 * cpu);
     EXPECT_EQ(scene.Mapper->GetTotalVisibility(1), 0.0);
   }
   else
@@ -356,18 +365,10 @@ TEST(MapperHardening, EveryRefusalSaysWhy)
   // int8 is drawn by VTK: then the histogram must be right, or say why not.
   if (scene.Mapper->GetHistogramsValid())
   {
-    vtkNew<vtkDualVisibilityHistogramFilter> cpu;
-    cpu->SetFirstVolumeData(int8);
-    cpu->SetVolumeProperty(0, grids.CTProperty);
-    cpu->SetSampleDistance(1.0);
-    cpu->SetCamera(scene.Camera);
-    cpu->SetImageSize(64, 64);
-    cpu->Update();
-    std::cout << "int8: GPU " << scene.Mapper->GetTotalVisibility(0) << " CPU "
-              << cpu->GetTotalVisibility(0) << "\n";
-    EXPECT_GT(cpu->GetTotalVisibility(0), 1.0);
-    EXPECT_NEAR(scene.Mapper->GetTotalVisibility(0), cpu->GetTotalVisibility(0),
-      0.01 * cpu->GetTotalVisibility(0));
+    const double cpu = CPUTotalAlone(scene, int8, grids.CTProperty, 64, 64);
+    std::cout << "int8: GPU " << scene.Mapper->GetTotalVisibility(0) << " CPU " << cpu << "\n";
+    EXPECT_GT(cpu, 1.0);
+    EXPECT_NEAR(scene.Mapper->GetTotalVisibility(0), cpu, 0.01 * cpu);
   }
   else
   {
@@ -381,6 +382,33 @@ TEST(MapperHardening, EveryRefusalSaysWhy)
   EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
   EXPECT_TRUE(Contains(Reason(scene.Mapper), "empty")) << "'" << Reason(scene.Mapper) << "'";
   EXPECT_EQ(scene.Mapper->GetHistogramTable()->GetNumberOfRows(), 0);
+}
+
+// A transfer function built from GetScalarRange() of an image with one +Inf voxel has a point
+// at +inf: every finite scalar got the first point's opacity and VTK's lookup table spans an
+// infinite range, yet the histograms were valid.
+TEST(MapperHardening, TransferFunctionPointAtInfinityIsRefused)
+{
+  TwoGrids grids(8.0, std::array<double, 3>{ 0, 0, 0 }.data());
+  vtkSmartPointer<vtkVolumeProperty> infinite = MakeRampProperty(20, 100, 0.08, 2.0);
+  GPUScene scene(grids.CT, grids.PET, grids.CTProperty, infinite, 64, 64, 1.0);
+  ViewBoth(scene.Camera);
+  scene.Render();
+  ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << Reason(scene.Mapper);
+
+  infinite->GetScalarOpacity()->AddPoint(std::numeric_limits<double>::infinity(), 1.0);
+  scene.Render();
+  EXPECT_FALSE(scene.Mapper->GetHistogramsValid());
+  EXPECT_TRUE(Contains(Reason(scene.Mapper), "PET scalar opacity transfer function has a point"))
+    << Reason(scene.Mapper);
+  EXPECT_EQ(scene.Mapper->GetHistogramTable()->GetNumberOfRows(), 0);
+
+  infinite->GetScalarOpacity()->RemovePoint(std::numeric_limits<double>::infinity());
+  infinite->GetRGBTransferFunction()->AddRGBPoint(
+    -std::numeric_limits<double>::infinity(), 1, 0, 0);
+  scene.Render();
+  EXPECT_TRUE(Contains(Reason(scene.Mapper), "PET colour transfer function has a point"))
+    << Reason(scene.Mapper);
 }
 
 // NumberOfBins 0 or 1e6 was clamped without a word.
