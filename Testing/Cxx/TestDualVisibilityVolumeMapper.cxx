@@ -383,9 +383,7 @@ TEST(VolumeMapper, InvalidHistogramsAreMarkedAndWarnedAbout)
     std::function<void(GPUScene&)> Mend;
   };
   const std::vector<Case> cases = {
-    { "image sample distance", "ImageSampleDistance",
-      [](GPUScene& s) { s.Mapper->SetImageSampleDistance(2.0f); },
-      [](GPUScene& s) { s.Mapper->SetImageSampleDistance(1.0f); } },
+    // (ImageSampleDistance != 1 is valid and approximate: TestLevelOfDetail.cxx.)
     { "cropping", "cropping", [](GPUScene& s) { s.Mapper->CroppingOn(); },
       [](GPUScene& s) { s.Mapper->CroppingOff(); } },
   };
@@ -411,10 +409,11 @@ TEST(VolumeMapper, InvalidHistogramsAreMarkedAndWarnedAbout)
   }
   // Warned once per reason, not at every frame.
   const std::size_t warnings = messages->Warnings.size();
-  scene.Mapper->SetImageSampleDistance(2.0f);
+  scene.Mapper->CroppingOn();
   scene.Render();
   scene.Render();
   EXPECT_EQ(messages->Warnings.size(), warnings);
+  scene.Mapper->CroppingOff();
 }
 
 TEST(VolumeMapper, OtherBlendModesAreMarkedInvalid)
