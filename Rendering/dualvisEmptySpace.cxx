@@ -1,0 +1,744 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "dualvisEmptySpace.h"
+
+#include <vtkDataArray.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
+#include <vtkMultiVolume.h>
+#include <vtkNew.h>
+#include <vtkOpenGLGPUVolumeRayCastMapper.h>
+#include <vtkOpenGLRenderPass.h>
+#include <vtkOpenGLVolumeLookupTables.h>
+#include <vtkOpenGLVolumeOpacityTable.h>
+#include <vtkVolumeInputHelper.h>
+#include <vtkVolumeTexture.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkSMPTools.h>
+#include <vtkUniforms.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace dualvis
+{
+namespace
+{
+constexpr int CounterWords = 8;
+// At most this many cells per axis in a two-input grid.
+constexpr int MaximumUnionCells = 128;
+// At most this many steps are skipped at once inside a cell (bounds the float drift of the
+// repeated additions against the straight line far below the one-point margin).
+constexpr float MaximumSkip = 256.0f;
+
+double Seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <typename T>
+void BlockMinMax(const T* values, const int dims[3], const int blocks[3], int bz,
+  std::vector<double>& mins, std::vector<double>& maxs, bool& finite)
+{
+  const int B = ScalarBlockTable::BlockSize;
+  const vtkIdType nx = dims[0], nxy = static_cast<vtkIdType>(dims[0]) * dims[1];
+  const int z0 = std::max(0, bz * B - 1), z1 = std::min(dims[2] - 1, (bz + 1) * B);
+  for (int by = 0; by < blocks[1]; ++by)
+  {
+    const int y0 = std::max(0, by * B - 1), y1 = std::min(dims[1] - 1, (by + 1) * B);
+    for (int bx = 0; bx < blocks[0]; ++bx)
+    {
+      const int x0 = std::max(0, bx * B - 1), x1 = std::min(dims[0] - 1, (bx + 1) * B);
+      double lo = std::numeric_limits<double>::infinity();
+      double hi = -std::numeric_limits<double>::infinity();
+      for (int z = z0; z <= z1; ++z)
+      {
+        for (int y = y0; y <= y1; ++y)
+        {
+          const T* row = values + z * nxy + y * nx;
+          for (int x = x0; x <= x1; ++x)
+          {
+            const double v = static_cast<double>(row[x]);
+            if (!std::isfinite(v))
+            {
+              finite = false;
+              continue;
+            }
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
+        }
+      }
+      const std::size_t b = bx + blocks[0] * (by + static_cast<std::size_t>(blocks[1]) * bz);
+      mins[b] = lo;
+      maxs[b] = hi;
+    }
+  }
+}
+
+// Inclusive 3D prefix sums of the visible blocks, (B+1)^3 with a zero border.
+struct VisibleSums
+{
+  int N[3] = { 0, 0, 0 };
+  std::vector<int> S;
+
+  void Build(const int blocks[3], const std::vector<char>& visible)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->N[a] = blocks[a] + 1;
+    }
+    this->S.assign(static_cast<std::size_t>(this->N[0]) * this->N[1] * this->N[2], 0);
+    for (int z = 1; z < this->N[2]; ++z)
+    {
+      for (int y = 1; y < this->N[1]; ++y)
+      {
+        for (int x = 1; x < this->N[0]; ++x)
+        {
+          const std::size_t b =
+            (x - 1) + blocks[0] * ((y - 1) + static_cast<std::size_t>(blocks[1]) * (z - 1));
+          this->S[this->At(x, y, z)] = visible[b] + this->S[this->At(x - 1, y, z)] +
+            this->S[this->At(x, y - 1, z)] + this->S[this->At(x, y, z - 1)] -
+            this->S[this->At(x - 1, y - 1, z)] - this->S[this->At(x - 1, y, z - 1)] -
+            this->S[this->At(x, y - 1, z - 1)] + this->S[this->At(x - 1, y - 1, z - 1)];
+        }
+      }
+    }
+  }
+  std::size_t At(int x, int y, int z) const
+  {
+    return x + this->N[0] * (y + static_cast<std::size_t>(this->N[1]) * z);
+  }
+  /// Visible blocks in [lo, hi] (inclusive block indices).
+  int Count(const int lo[3], const int hi[3]) const
+  {
+    const int x0 = lo[0], y0 = lo[1], z0 = lo[2];
+    const int x1 = hi[0] + 1, y1 = hi[1] + 1, z1 = hi[2] + 1;
+    return this->S[this->At(x1, y1, z1)] - this->S[this->At(x0, y1, z1)] -
+      this->S[this->At(x1, y0, z1)] - this->S[this->At(x1, y1, z0)] +
+      this->S[this->At(x0, y0, z1)] + this->S[this->At(x0, y1, z0)] +
+      this->S[this->At(x1, y0, z0)] - this->S[this->At(x0, y0, z0)];
+  }
+};
+
+// Point index (relative to the extent's start) to world: volume matrix x index-to-physical.
+void IndexToWorld(vtkImageData* image, vtkMatrix4x4* volumeMatrix, vtkMatrix4x4* result)
+{
+  vtkNew<vtkMatrix4x4> shift;
+  const int* extent = image->GetExtent();
+  for (int a = 0; a < 3; ++a)
+  {
+    shift->SetElement(a, 3, extent[2 * a]);
+  }
+  vtkNew<vtkMatrix4x4> physical;
+  vtkMatrix4x4::Multiply4x4(image->GetIndexToPhysicalMatrix(), shift, physical);
+  if (volumeMatrix)
+  {
+    vtkMatrix4x4::Multiply4x4(volumeMatrix, physical, result);
+  }
+  else
+  {
+    result->DeepCopy(physical);
+  }
+}
+} // namespace
+
+void ScalarBlockTable::Build(const int dims[3], vtkDataArray* scalars)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    this->PointDims[a] = dims[a];
+    this->Blocks[a] = std::max(1, (dims[a] + BlockSize - 1) / BlockSize);
+  }
+  const std::size_t n =
+    static_cast<std::size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
+  this->Min.assign(n, 0.0);
+  this->Max.assign(n, 0.0);
+  std::vector<char> finite(this->Blocks[2], 1);
+  vtkSMPTools::For(0, this->Blocks[2], [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType bz = begin; bz < end; ++bz)
+    {
+      bool ok = true;
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(BlockMinMax(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), dims,
+          this->Blocks, static_cast<int>(bz), this->Min, this->Max, ok));
+      }
+      finite[bz] = ok ? 1 : 0;
+    }
+  });
+  this->Finite = std::all_of(finite.begin(), finite.end(), [](char c) { return c != 0; });
+}
+
+int OpacityTableZeros::VTKTableWidth(
+  vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize)
+{
+  // vtkOpenGLVolumeLookupTable::Update: the estimate, to the nearest power of two, at least
+  // 1024, unless the context cannot hold it.
+  int width = opacity->EstimateMinNumberOfSamples(range[0], range[1]);
+  width = vtkMath::NearestPowerOfTwo(width);
+  if (maxTextureSize < 0)
+  {
+    return 1024;
+  }
+  return maxTextureSize >= width ? std::max(1024, width) : maxTextureSize;
+}
+
+void OpacityTableZeros::Build(
+  vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize)
+{
+  this->Width = VTKTableWidth(opacity, range, maxTextureSize);
+  this->Range[0] = range[0];
+  this->Range[1] = range[1];
+  std::vector<float> table(this->Width);
+  opacity->GetTable(range[0], range[1], this->Width, table.data());
+  this->NonZeroBefore.assign(this->Width + 1, 0);
+  for (int j = 0; j < this->Width; ++j)
+  {
+    // Opacity correction (1 - (1 - a)^k) keeps 0 at 0 and anything else above 0.
+    this->NonZeroBefore[j + 1] = this->NonZeroBefore[j] + (table[j] != 0.0f ? 1 : 0);
+  }
+}
+
+bool OpacityTableZeros::CanBeVisible(double low, double high) const
+{
+  if (this->Width <= 0)
+  {
+    return true;
+  }
+  const double span = this->Range[1] - this->Range[0];
+  if (!(span > 0.0) || !(low <= high))
+  {
+    return this->NonZeroBefore[this->Width] > 0;
+  }
+  // The shader reads the table at s = normalised scalar, texel centres (j + 0.5) / W, linear
+  // filtering between the two entries around s*W - 0.5 (nearest: one of them), clamped at the
+  // ends. Margins: 1e-4 in s for float rounding, two entries on each side.
+  const double sLow = std::max(-1.0, (low - this->Range[0]) / span - 1e-4);
+  const double sHigh = std::min(2.0, (high - this->Range[0]) / span + 1e-4);
+  const int last = this->Width - 1;
+  const int jLow =
+    std::clamp(static_cast<int>(std::floor(sLow * this->Width - 0.5)) - 2, 0, last);
+  const int jHigh =
+    std::clamp(static_cast<int>(std::floor(sHigh * this->Width - 0.5)) + 3, 0, last);
+  return this->NonZeroBefore[jHigh + 1] - this->NonZeroBefore[jLow] > 0;
+}
+
+std::string EmptySpaceSkipping::CollectInputs(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol,
+  bool multiVolume, int inputs, std::vector<EmptySpaceInput>& out)
+{
+  // Only where a sample of zero scalar opacity provably adds nothing, and rays are whole.
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return "the blend mode is not composite";
+  }
+  if (mapper->GetMaskInput())
+  {
+    return "a mask input is set (label masks have transfer functions of their own)";
+  }
+  if (mapper->GetRenderToImage() || mapper->GetUseDepthPass())
+  {
+    return "RenderToImage or the depth pass reads where rays end";
+  }
+  if (vol->GetPropertyKeys() && vol->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return "volumetric depth peeling splits rays over several passes";
+  }
+  auto* multi = vtkMultiVolume::SafeDownCast(vol);
+  if (multi && !multiVolume)
+  {
+    return "a vtkMultiVolume with one input";
+  }
+  out.clear();
+  for (int port = 0; port < inputs; ++port)
+  {
+    EmptySpaceInput in;
+    in.Image = vtkImageData::SafeDownCast(mapper->GetTransformedInput(port));
+    vtkVolume* volume = multi ? multi->GetVolume(port) : vol;
+    if (!in.Image || !volume)
+    {
+      return "input " + std::to_string(port) + " is not an image with a volume";
+    }
+    int cellFlag = 0;
+    in.Scalars = vtkAbstractMapper::GetScalars(in.Image, mapper->GetScalarMode(),
+      mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+    if (cellFlag)
+    {
+      return "input " + std::to_string(port) + " has cell scalars";
+    }
+    in.Property = volume->GetProperty();
+    in.VolumeMatrix = volume->GetMatrix();
+    in.NativeOpacityRange =
+      mapper->GetScalarOpacityRangeType() == vtkGPUVolumeRayCastMapper::NATIVE;
+    out.push_back(in);
+  }
+  return "";
+}
+
+std::string EmptySpaceSkipping::Prepare(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol,
+  vtkOpenGLRenderWindow* window, vtkUniforms* uniforms, bool multiVolume, int inputs)
+{
+  std::vector<EmptySpaceInput> collected;
+  std::string reason = this->Mismatch.empty()
+    ? CollectInputs(mapper, vol, multiVolume, inputs, collected)
+    : this->Mismatch;
+  if (reason.empty())
+  {
+    GLint maxTextureSize = -1;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
+    reason = this->Update(collected, maxTextureSize);
+  }
+  const std::string error = this->Bind(window, uniforms, reason.empty());
+  this->OffReason = reason.empty() ? error : reason;
+  if (!error.empty())
+  {
+    this->Bind(window, uniforms, false);
+  }
+  this->Active = this->OffReason.empty();
+  return this->OffReason;
+}
+
+void EmptySpaceSkipping::SetOff(const std::string& reason)
+{
+  this->OffReason = reason;
+  this->SkippedSteps = 0;
+  this->TakenSteps = 0;
+  this->EmptyRays = 0;
+  this->Current = nullptr;
+}
+
+std::string EmptySpaceSkipping::Update(
+  const std::vector<EmptySpaceInput>& inputs, int maxTextureSize)
+{
+  if (inputs.empty() || inputs.size() > 2)
+  {
+    return "skipping handles one or two inputs";
+  }
+  this->States.resize(inputs.size());
+  std::vector<double> signature;
+  std::vector<std::array<double, 2>> ranges;
+  bool rebuiltTables = false;
+  this->BlockTableBytes = 0;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+  {
+    const EmptySpaceInput& in = inputs[i];
+    const std::string which = "input " + std::to_string(i);
+    if (!in.Image || !in.Scalars || !in.Property)
+    {
+      return which + " has no image, scalars or property";
+    }
+    if (in.Scalars->GetNumberOfComponents() != 1 ||
+      in.Scalars->GetNumberOfTuples() != in.Image->GetNumberOfPoints())
+    {
+      return which + " has no single-component point scalars";
+    }
+    if (in.Property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+    {
+      return which + " uses a 2D transfer function";
+    }
+    vtkPiecewiseFunction* opacity = in.Property->GetScalarOpacity(0);
+    if (!opacity || opacity->GetSize() < 1)
+    {
+      return which + " has no scalar opacity points yet";
+    }
+
+    InputState& state = this->States[i];
+    if (state.Scalars != in.Scalars || state.ScalarsTime != in.Scalars->GetMTime() ||
+      state.ImageTime != in.Image->GetMTime())
+    {
+      const auto start = std::chrono::steady_clock::now();
+      state.Table.Build(in.Image->GetDimensions(), in.Scalars);
+      state.Scalars = in.Scalars;
+      state.ScalarsTime = in.Scalars->GetMTime();
+      state.ImageTime = in.Image->GetMTime();
+      this->BlockTableSeconds = Seconds(start);
+      rebuiltTables = true;
+    }
+    this->BlockTableBytes += state.Table.GetMemoryBytes();
+    if (!state.Table.Finite)
+    {
+      return which + " holds NaN or infinite values (the GPU samples them undefined)";
+    }
+
+    // The range VTK's opacity table spans (vtkVolumeInputHelper): the texture's float scalar
+    // range, or the function's own range in NATIVE mode.
+    double range[2];
+    if (in.NativeOpacityRange)
+    {
+      opacity->GetRange(range);
+    }
+    else
+    {
+      const double* finite = in.Scalars->GetFiniteRange(0);
+      range[0] = static_cast<float>(finite[0]);
+      range[1] = static_cast<float>(finite[1]);
+    }
+    signature.push_back(static_cast<double>(in.Property->GetMTime()));
+    signature.push_back(static_cast<double>(opacity->GetMTime()));
+    signature.push_back(static_cast<double>(in.Image->GetMTime()));
+    signature.push_back(range[0]);
+    signature.push_back(range[1]);
+    signature.push_back(maxTextureSize);
+    for (int e = 0; e < 16; ++e)
+    {
+      signature.push_back(in.VolumeMatrix ? in.VolumeMatrix->GetElement(e / 4, e % 4) : 0.0);
+    }
+    ranges.push_back({ range[0], range[1] });
+    state.NativeRange = in.NativeOpacityRange;
+  }
+  if (!rebuiltTables && signature == this->Signature)
+  {
+    return "";
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::vector<char>> visible(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+  {
+    this->States[i].Zeros.Build(
+      inputs[i].Property->GetScalarOpacity(0), ranges[i].data(), maxTextureSize);
+    const ScalarBlockTable& table = this->States[i].Table;
+    visible[i].resize(table.GetNumberOfBlocks());
+    for (std::size_t b = 0; b < visible[i].size(); ++b)
+    {
+      visible[i][b] = this->States[i].Zeros.CanBeVisible(table.Min[b], table.Max[b]) ? 1 : 0;
+    }
+  }
+  if (inputs.size() == 1)
+  {
+    this->BuildSingleGrid(inputs[0], visible[0]);
+  }
+  else
+  {
+    this->BuildUnionGrid(inputs, visible);
+  }
+  this->Signature = signature;
+  ++this->Version;
+  this->OccupancySeconds = Seconds(start);
+  return "";
+}
+
+namespace
+{
+// Packs per-cell flags into the words after the counters; the box of occupied cells (cell
+// coordinates, grown by one cell) or an empty box (min > max).
+void PackCells(const std::vector<char>& occupied, const int dims[3],
+  std::vector<std::uint32_t>& words, float boxMin[3], float boxMax[3], std::size_t& count)
+{
+  words.assign(CounterWords + (occupied.size() + 31) / 32, 0u);
+  int lo[3] = { dims[0], dims[1], dims[2] }, hi[3] = { -1, -1, -1 };
+  count = 0;
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      for (int x = 0; x < dims[0]; ++x)
+      {
+        const std::size_t c = x + dims[0] * (y + static_cast<std::size_t>(dims[1]) * z);
+        if (!occupied[c])
+        {
+          continue;
+        }
+        words[CounterWords + c / 32] |= 1u << (c % 32);
+        ++count;
+        const int xyz[3] = { x, y, z };
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], xyz[a]);
+          hi[a] = std::max(hi[a], xyz[a]);
+        }
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    boxMin[a] = count ? static_cast<float>(lo[a] - 1) : 1.0f;
+    boxMax[a] = count ? static_cast<float>(hi[a] + 2) : -1.0f;
+  }
+}
+} // namespace
+
+void EmptySpaceSkipping::BuildSingleGrid(
+  const EmptySpaceInput& input, const std::vector<char>& visible)
+{
+  // Cells are the blocks, in point index space / BlockSize. The edge cells reach out to
+  // infinity in the shader: what lies beyond the outermost points reads them, clamped, and the
+  // blocks' ranges hold those points.
+  const ScalarBlockTable& table = this->States[0].Table;
+  std::copy(table.Blocks, table.Blocks + 3, this->CellDims);
+  vtkNew<vtkMatrix4x4> indexToWorld, worldToIndex, scale, worldToCell;
+  IndexToWorld(input.Image, input.VolumeMatrix, indexToWorld);
+  vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
+  for (int a = 0; a < 3; ++a)
+  {
+    scale->SetElement(a, a, 1.0 / ScalarBlockTable::BlockSize);
+  }
+  vtkMatrix4x4::Multiply4x4(scale, worldToIndex, worldToCell);
+  std::copy(worldToCell->GetData(), worldToCell->GetData() + 16, this->WorldToCell);
+  this->Cells = visible.size();
+  PackCells(visible, this->CellDims, this->Words, this->BoxMin, this->BoxMax, this->OccupiedCells);
+}
+
+void EmptySpaceSkipping::BuildUnionGrid(
+  const std::vector<EmptySpaceInput>& inputs, const std::vector<std::vector<char>>& visible)
+{
+  // A world-aligned grid over the union of the inputs' point bounds, one cell of margin on
+  // every side (the edge cells, reaching out to infinity, hold no input's points).
+  const std::size_t n = inputs.size();
+  std::vector<std::array<double, 12>> worldToIndex(n); // 3x4, row-major
+  std::vector<VisibleSums> sums(n);
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double finest = VTK_DOUBLE_MAX;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    vtkNew<vtkMatrix4x4> toWorld, toIndex;
+    IndexToWorld(inputs[i].Image, inputs[i].VolumeMatrix, toWorld);
+    vtkMatrix4x4::Invert(toWorld, toIndex);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        worldToIndex[i][4 * r + c] = toIndex->GetElement(r, c);
+      }
+    }
+    const int* dims = this->States[i].Table.PointDims;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double u[4] = { (corner & 1) ? dims[0] - 1.0 : 0.0, (corner & 2) ? dims[1] - 1.0 : 0.0,
+        (corner & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
+      double w[4];
+      toWorld->MultiplyPoint(u, w);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], w[a]);
+        hi[a] = std::max(hi[a], w[a]);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      // The length of one index step along axis a, in world units.
+      const double step = std::sqrt(toWorld->GetElement(0, a) * toWorld->GetElement(0, a) +
+        toWorld->GetElement(1, a) * toWorld->GetElement(1, a) +
+        toWorld->GetElement(2, a) * toWorld->GetElement(2, a));
+      if (step > 0.0)
+      {
+        finest = std::min(finest, step);
+      }
+    }
+    sums[i].Build(this->States[i].Table.Blocks, visible[i]);
+  }
+  if (!(finest < VTK_DOUBLE_MAX))
+  {
+    finest = 1.0;
+  }
+  double h[3], origin[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = hi[a] - lo[a];
+    h[a] = std::max(extent / (MaximumUnionCells - 2), ScalarBlockTable::BlockSize * finest);
+    this->CellDims[a] = static_cast<int>(std::ceil(extent / h[a])) + 2;
+    origin[a] = lo[a] - h[a];
+  }
+  vtkNew<vtkMatrix4x4> worldToCell;
+  for (int a = 0; a < 3; ++a)
+  {
+    worldToCell->SetElement(a, a, 1.0 / h[a]);
+    worldToCell->SetElement(a, 3, -origin[a] / h[a]);
+  }
+  std::copy(worldToCell->GetData(), worldToCell->GetData() + 16, this->WorldToCell);
+
+  const int* D = this->CellDims;
+  std::vector<char> occupied(static_cast<std::size_t>(D[0]) * D[1] * D[2], 0);
+  vtkSMPTools::For(0, D[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
+    for (vtkIdType z = zBegin; z < zEnd; ++z)
+    {
+      for (int y = 0; y < D[1]; ++y)
+      {
+        for (int x = 0; x < D[0]; ++x)
+        {
+          const double centre[3] = { origin[0] + (x + 0.5) * h[0], origin[1] + (y + 0.5) * h[1],
+            origin[2] + (z + 0.5) * h[2] };
+          bool any = false;
+          for (std::size_t i = 0; i < n && !any; ++i)
+          {
+            // The cell in input i's point index space: its bounding box, half a point of
+            // margin, then the points a trilinear read there can touch (floor and floor + 1).
+            const std::array<double, 12>& m = worldToIndex[i];
+            const int* dims = this->States[i].Table.PointDims;
+            int first[3], last[3];
+            bool inside = true;
+            for (int r = 0; r < 3 && inside; ++r)
+            {
+              const double c = m[4 * r] * centre[0] + m[4 * r + 1] * centre[1] +
+                m[4 * r + 2] * centre[2] + m[4 * r + 3];
+              const double e = 0.5 *
+                  (std::abs(m[4 * r]) * h[0] + std::abs(m[4 * r + 1]) * h[1] +
+                    std::abs(m[4 * r + 2]) * h[2]) +
+                0.5;
+              const double uLow = c - e, uHigh = c + e;
+              if (uHigh < 0.0 || uLow > dims[r] - 1.0)
+              {
+                inside = false; // outside input i's point bounds: it composites nothing here
+                break;
+              }
+              const int pLow = std::max(0, static_cast<int>(std::floor(uLow)));
+              const int pHigh = std::min(dims[r] - 1, static_cast<int>(std::floor(uHigh)) + 1);
+              first[r] = pLow / ScalarBlockTable::BlockSize;
+              last[r] = pHigh / ScalarBlockTable::BlockSize;
+            }
+            any = inside && sums[i].Count(first, last) > 0;
+          }
+          occupied[x + D[0] * (y + static_cast<std::size_t>(D[1]) * z)] = any ? 1 : 0;
+        }
+      }
+    }
+  });
+  this->Cells = occupied.size();
+  PackCells(occupied, this->CellDims, this->Words, this->BoxMin, this->BoxMax, this->OccupiedCells);
+}
+
+std::string EmptySpaceSkipping::Bind(
+  vtkOpenGLRenderWindow* window, vtkUniforms* uniforms, bool active)
+{
+  uniforms->SetUniformi("dvSkipEnabled", active ? 1 : 0);
+  uniforms->SetUniformi("dvCountSkips", active ? 1 : 0);
+  uniforms->SetUniformf("dvMaxSkip", MaximumSkip);
+  vtkNew<vtkMatrix4x4> worldToCell;
+  worldToCell->DeepCopy(this->WorldToCell);
+  worldToCell->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
+  uniforms->SetUniformMatrix("dvWorldToOcc", worldToCell);
+  const float dims[3] = { static_cast<float>(this->CellDims[0]),
+    static_cast<float>(this->CellDims[1]), static_cast<float>(this->CellDims[2]) };
+  uniforms->SetUniform3f("dvOccDims", dims);
+  uniforms->SetUniform3f("dvOccBoxMin", this->BoxMin);
+  uniforms->SetUniform3f("dvOccBoxMax", this->BoxMax);
+  this->Current = nullptr;
+  this->SkippedSteps = 0;
+  this->TakenSteps = 0;
+  this->EmptyRays = 0;
+  if (!active)
+  {
+    return "";
+  }
+
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  WindowBuffer* buffer = nullptr;
+  for (WindowBuffer& b : this->Buffers)
+  {
+    if (b.Window == window)
+    {
+      buffer = &b;
+    }
+  }
+  if (!buffer)
+  {
+    this->Buffers.emplace_back();
+    buffer = &this->Buffers.back();
+    buffer->Window = window;
+    glGenBuffers(1, &buffer->Name);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer->Name);
+  if (buffer->Words != this->Words.size() || buffer->UploadedVersion != this->Version)
+  {
+    glBufferData(GL_SHADER_STORAGE_BUFFER, this->Words.size() * sizeof(GLuint),
+      this->Words.data(), GL_DYNAMIC_DRAW);
+    buffer->Words = this->Words.size();
+    buffer->UploadedVersion = this->Version;
+  }
+  else
+  {
+    const GLuint zeros[CounterWords] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zeros), zeros);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer->Name);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+  {
+    return "OpenGL error " + std::to_string(error) + " on the occupancy buffer";
+  }
+  this->Current = buffer;
+  return "";
+}
+
+void EmptySpaceSkipping::Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper)
+{
+  if (this->Active)
+  {
+    // The occupancy replicated VTK's opacity tables (width and range): check what VTK drew.
+    for (std::size_t port = 0; port < this->States.size(); ++port)
+    {
+      const auto it = mapper->AssembledInputs.find(static_cast<int>(port));
+      auto* table = it != mapper->AssembledInputs.end() && it->second.OpacityTables
+        ? it->second.OpacityTables->GetTable(0)
+        : nullptr;
+      const InputState& state = this->States[port];
+      const double* range = state.Zeros.GetRange();
+      const bool sameRange = state.NativeRange ||
+        (it->second.Texture && it->second.Texture->ScalarRange[0][0] == range[0] &&
+          it->second.Texture->ScalarRange[0][1] == range[1]);
+      if (!table || table->GetTextureWidth() != state.Zeros.GetWidth() || !sameRange)
+      {
+        this->Mismatch = "VTK's opacity table of input " + std::to_string(port) +
+          " is not the one skipping assumed (width " +
+          std::to_string(table ? table->GetTextureWidth() : -1) + ", assumed " +
+          std::to_string(state.Zeros.GetWidth()) + (sameRange ? ")" : "; its range differs)");
+      }
+    }
+    this->Active = false;
+  }
+  if (!this->Current)
+  {
+    return;
+  }
+  GLuint counters[CounterWords] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Current->Name);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(counters), counters);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
+  this->SkippedSteps =
+    static_cast<std::uint64_t>(counters[0]) | (static_cast<std::uint64_t>(counters[1]) << 32);
+  this->TakenSteps =
+    static_cast<std::uint64_t>(counters[2]) | (static_cast<std::uint64_t>(counters[3]) << 32);
+  this->EmptyRays = counters[4];
+  this->Current = nullptr;
+}
+
+void EmptySpaceSkipping::Release(vtkWindow* window)
+{
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(window);
+  for (auto it = this->Buffers.begin(); it != this->Buffers.end();)
+  {
+    if (!it->Window || it->Window == renWin)
+    {
+      if (it->Window && it->Name)
+      {
+        it->Window->MakeCurrent();
+        glDeleteBuffers(1, &it->Name);
+      }
+      if (this->Current == &*it)
+      {
+        this->Current = nullptr;
+      }
+      it = this->Buffers.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+}
+
+} // namespace dualvis

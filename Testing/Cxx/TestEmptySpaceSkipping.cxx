@@ -1,0 +1,323 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+//
+// Empty-space skipping and tight ray bounds (issue 9, items 1 and 2): with skipping on, the
+// image and both histograms are bit-identical to skipping off (samples of zero opacity add
+// nothing, and every sample taken sits where it would without skipping), and the skipping
+// does engage (the mapper counts the steps it skipped). Each test states the case it covers.
+#include "dualvisGPUScene.h"
+#include "dualvisTestScenes.h"
+#include "vtkDualVisibilityVolumeMapper.h"
+#include "vtkPETCTPhantomSource.h"
+#include "vtkPETCTTransferFunctionPresets.h"
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkMultiVolume.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeCollection.h>
+#include <vtkVolumeProperty.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace dualvis::test;
+
+namespace
+{
+
+// What one render produced: the window's RGBA bytes and every cell of the histogram table.
+struct Frame
+{
+  std::vector<unsigned char> Pixels;
+  std::vector<double> Table;
+  double Totals[2] = { 0, 0 };
+  vtkTypeUInt64 Skipped = 0, EmptyRays = 0;
+  std::string OffReason;
+};
+
+Frame RenderFrame(GPUScene& scene, bool skipping)
+{
+  scene.Mapper->SetEmptySpaceSkipping(skipping);
+  scene.Render();
+  Frame frame;
+  int* size = scene.Window->GetSize();
+  vtkNew<vtkUnsignedCharArray> rgba;
+  scene.Window->GetRGBACharPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rgba);
+  frame.Pixels.assign(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+  vtkTable* table = scene.Mapper->GetHistogramTable();
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      frame.Table.push_back(table->GetValue(r, c).ToDouble());
+    }
+  }
+  frame.Totals[0] = scene.Mapper->GetTotalVisibility(0);
+  frame.Totals[1] = scene.Mapper->GetTotalVisibility(1);
+  frame.Skipped = scene.Mapper->GetLastSkippedSteps();
+  frame.EmptyRays = scene.Mapper->GetLastEmptyRays();
+  frame.OffReason = scene.Mapper->GetEmptySpaceSkippingOffReason();
+  return frame;
+}
+
+// Renders with skipping off, then on, then off again, and expects all three bit-identical;
+// returns the frame with skipping on.
+Frame ExpectBitIdentical(GPUScene& scene, const std::string& what, bool mustSkip = true)
+{
+  const Frame off = RenderFrame(scene, false);
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << what << ": " << scene.Mapper->GetInvalidReason();
+  const Frame on = RenderFrame(scene, true);
+  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << what << ": " << scene.Mapper->GetInvalidReason();
+  const Frame offAgain = RenderFrame(scene, false);
+  std::cout << what << ": totals " << on.Totals[0] << " / " << on.Totals[1] << ", skipped steps "
+            << on.Skipped << ", empty rays " << on.EmptyRays
+            << (on.OffReason.empty() ? "" : ", off: " + on.OffReason) << "\n";
+  EXPECT_GT(off.Totals[0] + off.Totals[1], 0.0) << what << ": the scene must show something";
+  EXPECT_TRUE(off.Pixels == offAgain.Pixels && off.Table == offAgain.Table)
+    << what << ": skipping off is not deterministic, the comparison means nothing";
+  std::size_t differentPixels = 0;
+  for (std::size_t i = 0; i < on.Pixels.size() && i < off.Pixels.size(); ++i)
+  {
+    differentPixels += on.Pixels[i] != off.Pixels[i] ? 1 : 0;
+  }
+  EXPECT_EQ(on.Pixels.size(), off.Pixels.size()) << what;
+  EXPECT_EQ(differentPixels, 0u) << what << ": image bytes differ with skipping on";
+  EXPECT_TRUE(on.Table == off.Table) << what << ": histogram table differs with skipping on";
+  EXPECT_EQ(on.Totals[0], off.Totals[0]) << what;
+  EXPECT_EQ(on.Totals[1], off.Totals[1]) << what;
+  if (mustSkip)
+  {
+    EXPECT_TRUE(on.OffReason.empty()) << what << ": " << on.OffReason;
+    EXPECT_GT(on.Skipped + on.EmptyRays, 0u) << what << ": skipping did not engage";
+  }
+  EXPECT_EQ(off.Skipped + off.EmptyRays, 0u) << what << ": skipping off skipped";
+  return on;
+}
+
+// The phantom pair on different grids (CT 8 mm, PET 16 mm).
+struct Phantom
+{
+  vtkNew<vtkPETCTPhantomSource> Source;
+  vtkSmartPointer<vtkImageData> CT, PET;
+  vtkNew<vtkVolumeProperty> CTProperty, PETProperty;
+
+  Phantom()
+  {
+    this->Source->SetCTDimensions(64, 40, 116);
+    this->Source->SetCTSpacing(8, 8, 8);
+    this->Source->SetPETDimensions(32, 20, 58);
+    this->Source->SetPETSpacing(16, 16, 16);
+    this->Source->Update();
+    this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
+    this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
+    vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty, 8.0);
+    vtkPETCTTransferFunctionPresets::ApplyPET(this->PETProperty, 8.0);
+  }
+};
+
+void FrontView(vtkCamera* camera, double distance = 1500)
+{
+  camera->SetFocalPoint(0, 0, 458);
+  camera->SetPosition(0.3 * distance, -distance, 458 + 0.2 * distance);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(40);
+  camera->SetClippingRange(distance - 700, distance + 700);
+}
+
+} // namespace
+
+// The phantom under the presets, two grids, from outside: bit-identical, and skipping engages.
+TEST(EmptySpaceSkipping, PhantomIsBitIdentical)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
+  FrontView(scene.Camera);
+  ExpectBitIdentical(scene, "phantom, front");
+  scene.Camera->Azimuth(70);
+  scene.Camera->Elevation(25);
+  scene.Camera->OrthogonalizeViewUp();
+  ExpectBitIdentical(scene, "phantom, turned");
+}
+
+// The ROI cuboid (counting only) and clip planes (cutting both): bit-identical.
+TEST(EmptySpaceSkipping, ROIAndClipPlanesAreBitIdentical)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
+  FrontView(scene.Camera);
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIBounds(-150, 60, -80, 30, 250, 620);
+  ExpectBitIdentical(scene, "ROI cuboid");
+  vtkNew<vtkPlane> plane, second;
+  plane->SetOrigin(0, 0, 400);
+  plane->SetNormal(0.2, 0.1, 1);
+  second->SetOrigin(40, 0, 0);
+  second->SetNormal(-1, 0.3, 0);
+  scene.Mapper->AddClippingPlane(plane);
+  ExpectBitIdentical(scene, "ROI cuboid and one clip plane");
+  scene.Mapper->AddClippingPlane(second);
+  ExpectBitIdentical(scene, "ROI cuboid and two clip planes");
+}
+
+// Transfer-function edits that turn empty blocks into visible ones (and back): the occupancy
+// follows every edit, so each edit stays bit-identical.
+TEST(EmptySpaceSkipping, OccupancyFollowsTransferFunctionEdits)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
+  FrontView(scene.Camera);
+  const Frame before = ExpectBitIdentical(scene, "presets");
+
+  // Air and the body's soft tissue become visible (skipping on throughout the edit).
+  scene.Mapper->SetEmptySpaceSkipping(true);
+  scene.Render();
+  vtkPiecewiseFunction* ct = phantom.CTProperty->GetScalarOpacity();
+  ct->AddPoint(-1000, 0.002);
+  ct->AddPoint(-200, 0.01);
+  // Nothing is empty any more (air is visible): nothing may be skipped, and nothing is.
+  const Frame visible = ExpectBitIdentical(scene, "air and soft tissue made visible", false);
+  EXPECT_NE(visible.Totals[0], before.Totals[0]) << "the edit must change what is seen";
+  EXPECT_LT(visible.Skipped + visible.EmptyRays, before.Skipped + before.EmptyRays)
+    << "less can be skipped once air is visible";
+
+  // A narrow PET window: almost all PET blocks empty again.
+  ct->RemoveAllPoints();
+  ct->AddPoint(-1000, 0);
+  ct->AddPoint(1000, 0);
+  ct->AddPoint(1200, 0.3);
+  vtkPiecewiseFunction* pet = phantom.PETProperty->GetScalarOpacity();
+  pet->RemoveAllPoints();
+  pet->AddPoint(0, 0);
+  pet->AddPoint(8, 0);
+  pet->AddPoint(8.5, 0.8);
+  pet->AddPoint(40, 0.8);
+  ExpectBitIdentical(scene, "bone and hot spots only");
+
+  // Everything transparent: every ray is empty, the image is black, both tables zero.
+  ct->RemoveAllPoints();
+  ct->AddPoint(-1000, 0);
+  ct->AddPoint(3000, 0);
+  pet->RemoveAllPoints();
+  pet->AddPoint(0, 0);
+  pet->AddPoint(50, 0);
+  const Frame off = RenderFrame(scene, false);
+  const Frame on = RenderFrame(scene, true);
+  EXPECT_TRUE(on.Pixels == off.Pixels && on.Table == off.Table) << "all transparent";
+  EXPECT_EQ(on.Totals[0] + on.Totals[1], 0.0);
+  EXPECT_GT(on.EmptyRays, 0u) << "rays through a transparent box must end at their start";
+}
+
+// The camera inside the union box (rays start inside, near clipping): bit-identical.
+TEST(EmptySpaceSkipping, CameraInsideTheVolume)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
+  vtkCamera* camera = scene.Camera;
+  camera->SetPosition(-60, -100, 700);
+  camera->SetFocalPoint(20, 100, 420);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(70);
+  camera->SetClippingRange(1, 2000);
+  // Inside the body every cell holds visible PET background: identity is what counts here.
+  ExpectBitIdentical(scene, "camera inside", false);
+}
+
+// A single volume (plain vtkVolume, one histogram), including a direction matrix.
+TEST(EmptySpaceSkipping, SingleVolumeIsBitIdentical)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 128, 128, 4.0);
+  FrontView(scene.Camera);
+  ExpectBitIdentical(scene, "CT alone");
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0, 0, 500);
+  plane->SetNormal(0.3, 0, -1);
+  scene.Mapper->AddClippingPlane(plane);
+  scene.Mapper->ROIEnabledOn();
+  scene.Mapper->SetROIBounds(-100, 100, -100, 100, 300, 700);
+  ExpectBitIdentical(scene, "CT alone, clip plane and ROI");
+}
+
+// Grids that differ in every way VTK's multi-volume path allows: a coarse PET shifted, turned
+// by a direction matrix and moved by its vtkVolume's matrix, far from the CT's box.
+TEST(EmptySpaceSkipping, GridsOfAnyPlacementAreBitIdentical)
+{
+  const int ctDims[3] = { 40, 40, 40 };
+  const double ctSpacing[3] = { 2, 2, 2 }, ctOrigin[3] = { -39, -39, -39 };
+  const double centre[3] = { 5, 0, 0 };
+  auto ctImage = MakeBallVolume(ctDims, ctSpacing, ctOrigin, centre, 20, 100, 0);
+  const int petDims[3] = { 12, 10, 14 };
+  const double petSpacing[3] = { 7, 8, 6 }, petOrigin[3] = { 30, -37, -40 };
+  const double petCentre[3] = { 70, 0, 0 };
+  auto petImage = MakeBallVolume(petDims, petSpacing, petOrigin, petCentre, 18, 10, 0);
+  vtkNew<vtkMatrix3x3> turn;
+  turn->SetElement(0, 0, 0.8);
+  turn->SetElement(0, 1, -0.6);
+  turn->SetElement(1, 0, 0.6);
+  turn->SetElement(1, 1, 0.8);
+  petImage->SetDirectionMatrix(turn);
+  auto ctProperty = MakeRampProperty(20, 100, 0.1, 2.0);
+  auto petProperty = MakeRampProperty(2, 10, 0.2, 2.0);
+  GPUScene scene(ctImage, petImage, ctProperty, petProperty, 128, 96, 1.0);
+  vtkCamera* camera = scene.Camera;
+  camera->SetFocalPoint(30, 0, 0);
+  camera->SetPosition(130, -400, 80);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(35);
+  camera->SetClippingRange(100, 800);
+  ExpectBitIdentical(scene, "shifted, turned PET");
+
+  vtkMultiVolume* multi = vtkMultiVolume::SafeDownCast(scene.Renderer->GetVolumes()->GetItemAsObject(0));
+  ASSERT_NE(multi, nullptr);
+  multi->GetVolume(1)->SetPosition(-15, 10, 5);
+  ExpectBitIdentical(scene, "PET volume moved by its matrix");
+}
+
+// Shading and gradient opacity (both inputs, as VTK's multi-volume path needs): a sample of zero
+// scalar opacity is still skipped by VTK's own test, so these stay bit-identical too.
+TEST(EmptySpaceSkipping, ShadingAndGradientOpacity)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
+  FrontView(scene.Camera);
+  phantom.CTProperty->ShadeOn();
+  phantom.PETProperty->ShadeOn();
+  ExpectBitIdentical(scene, "shading");
+  for (vtkVolumeProperty* property : { phantom.CTProperty.Get(), phantom.PETProperty.Get() })
+  {
+    vtkNew<vtkPiecewiseFunction> gradient;
+    gradient->AddPoint(0, 0.2);
+    gradient->AddPoint(50, 1.0);
+    property->SetGradientOpacity(gradient);
+  }
+  ExpectBitIdentical(scene, "shading and gradient opacity");
+}
+
+// Where skipping cannot be proven exact it does not run, and says why; the image is the same.
+TEST(EmptySpaceSkipping, OffWhereNotExactAndSaysWhy)
+{
+  Phantom phantom;
+  GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
+  FrontView(scene.Camera);
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  const Frame on = RenderFrame(scene, true);
+  EXPECT_NE(on.OffReason.find("composite"), std::string::npos) << on.OffReason;
+  EXPECT_EQ(on.Skipped + on.EmptyRays, 0u);
+  scene.Mapper->SetBlendModeToComposite();
+  const Frame back = RenderFrame(scene, true);
+  EXPECT_TRUE(back.OffReason.empty()) << back.OffReason;
+  EXPECT_GT(back.Skipped, 0u);
+}
