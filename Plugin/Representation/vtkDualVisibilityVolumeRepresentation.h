@@ -21,7 +21,10 @@
  * - PET volume property: SetPETColor, SetPETScalarOpacity, SetPETScalarOpacityUnitDistance;
  *   the PET array through SelectPETArray; without a PET colour map, the PET preset of
  *   vtkPETCTTransferFunctionPresets is used;
- * - the mapper: SampleDistance (0: half the CT's smallest spacing), NumberOfBins;
+ * - the mapper: SampleDistance (0: half the CT's smallest spacing), NumberOfBins; its
+ *   AutoAdjustSampleDistances is on: interactive renders (a camera being dragged) coarsen
+ *   ImageSampleDistance to fit ParaView's interactive frame time and publish approximate,
+ *   scaled tables (field data "Approximate", "LevelOfDetail"); still renders are exact;
  * - ROI cuboid (counting only): UseROI, ROIPosition, ROIRotation (degrees, applied Z, X, Y as
  *   ParaView's box widget does), ROIScale; the box is the CT's bounds, scaled, rotated and
  *   moved by these;
