@@ -11,6 +11,14 @@
 namespace dualvis
 {
 
+ModalityHistogram MakeModalityHistogram(
+  const HistogramSettings& settings, int index, const ResolvedRange& range)
+{
+  const char* name = settings.GetModalityName(index);
+  return { name ? name : "", settings.Binning(range),
+    VisibilityHistogram(settings.GetNumberOfBins()) };
+}
+
 std::string ValueColumn(const std::string& modality)
 {
   return modality + " value";

@@ -8,6 +8,7 @@
 #define dualvisHistogramTable_h
 
 #include "DualVisibilityFiltersModule.h"
+#include "dualvis/HistogramSettings.h"
 #include "dualvis/VisibilityMath.h"
 
 #include <vtkSmartPointer.h>
@@ -26,6 +27,10 @@ struct ModalityHistogram
   HistogramBinning Binning;
   VisibilityHistogram Histogram;
 };
+
+/// An empty histogram of modality @a index over @a range, named and binned as @a settings say.
+DUALVISIBILITYFILTERS_EXPORT ModalityHistogram MakeModalityHistogram(
+  const HistogramSettings& settings, int index, const ResolvedRange& range);
 
 DUALVISIBILITYFILTERS_EXPORT std::string ValueColumn(const std::string& modality);
 DUALVISIBILITYFILTERS_EXPORT std::string VisibilityColumn(const std::string& modality);
