@@ -86,15 +86,18 @@ int vtkVisibilityHistogramSource::RequestData(
 {
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   output->Initialize();
+  // Every rank records what it consumed, the first as the others: with MPI ranks, one that
+  // always looked modified would execute (and run a downstream vtkReductionFilter's gather)
+  // alone, and the ranks would wait for each other forever.
+  vtkTable* table = this->FindTable();
+  this->ConsumedTable = table;
+  this->ConsumedNoTable = table == nullptr;
+  this->ConsumedTableTime = table ? table->GetMTime() : 0;
   auto* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetLocalProcessId() > 0)
   {
     return 1; // chart views append the rows of every rank: only the first one speaks
   }
-  vtkTable* table = this->FindTable();
-  this->ConsumedTable = table;
-  this->ConsumedNoTable = table == nullptr;
-  this->ConsumedTableTime = table ? table->GetMTime() : 0;
   if (!table)
   {
     vtkNew<vtkStringArray> why;

@@ -13,7 +13,9 @@
  *
  * Before anything was rendered, or where the table is invalid (the display hidden, ...), the
  * output is empty and field data "InvalidReason" says why. Rows come from the first process
- * only.
+ * only, but every rank records what it consumed: with MPI ranks, each rank's MTime follows its
+ * own representation's table (published at the same, collective renders), so the ranks
+ * execute together and a downstream gather (a fetch's vtkReductionFilter) does not wait.
  *
  * @sa vtkDualVisibilityVolumeRepresentation
  */
