@@ -5,11 +5,17 @@
 #include <vtkObjectFactory.h>
 #include <vtkSMParaViewPipelineController.h>
 #include <vtkSMPropertyHelper.h>
+#include <vtkSMDomainIterator.h>
+#include <vtkSMDoubleRangeDomain.h>
+#include <vtkSMIntRangeDomain.h>
+#include <vtkSMProperty.h>
+#include <vtkSMPropertyIterator.h>
 #include <vtkSMProxyManager.h>
 #include <vtkSMSessionProxyManager.h>
 
 #include <algorithm>
 #include <cstring>
+#include <sstream>
 
 vtkStandardNewMacro(vtkSMDualVisibilityRepresentationProxy);
 
@@ -17,6 +23,81 @@ namespace
 {
 constexpr const char* PETProperty = "PETInput";
 constexpr const char* TimeSourcesProperty = "TimeSources";
+
+// A range domain's fixed bounds (from the XML) on its first element.
+struct FixedRange
+{
+  bool HasMinimum = false, HasMaximum = false;
+  double Minimum = 0.0, Maximum = 0.0;
+
+  template <typename Domain>
+  explicit FixedRange(Domain* domain)
+  {
+    int exists = 0;
+    this->Minimum = domain->GetMinimum(0, exists);
+    this->HasMinimum = exists != 0;
+    this->Maximum = domain->GetMaximum(0, exists);
+    this->HasMaximum = exists != 0;
+  }
+  FixedRange() = default;
+  bool IsFixed() const { return this->HasMinimum || this->HasMaximum; }
+  bool Holds(double value) const
+  {
+    return (!this->HasMinimum || value >= this->Minimum) &&
+      (!this->HasMaximum || value <= this->Maximum);
+  }
+  std::string Text() const
+  {
+    std::ostringstream text;
+    if (this->HasMinimum)
+    {
+      text << "at least " << this->Minimum;
+    }
+    if (this->HasMaximum)
+    {
+      text << (this->HasMinimum ? " and " : "") << "at most " << this->Maximum;
+    }
+    return text.str();
+  }
+};
+
+// The fixed bounds of the property's range domain (from the XML). Exact classes only:
+// vtkSMBoundsDomain and the other subclasses follow the data and only advise.
+FixedRange FindFixedRange(vtkSMProperty* property)
+{
+  auto iter = vtkSmartPointer<vtkSMDomainIterator>::Take(property->NewDomainIterator());
+  for (iter->Begin(); !iter->IsAtEnd(); iter->Next())
+  {
+    vtkSMDomain* domain = iter->GetDomain();
+    const char* type = domain->GetClassName();
+    FixedRange range;
+    if (std::strcmp(type, "vtkSMIntRangeDomain") == 0)
+    {
+      range = FixedRange(static_cast<vtkSMIntRangeDomain*>(domain));
+    }
+    else if (std::strcmp(type, "vtkSMDoubleRangeDomain") == 0)
+    {
+      range = FixedRange(static_cast<vtkSMDoubleRangeDomain*>(domain));
+    }
+    if (range.IsFixed())
+    {
+      return range;
+    }
+  }
+  return FixedRange();
+}
+
+// A property's values as "a b c".
+std::string Joined(vtkSMProperty* property)
+{
+  vtkSMPropertyHelper helper(property);
+  std::ostringstream text;
+  for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+  {
+    text << (i ? " " : "") << helper.GetAsDouble(i);
+  }
+  return text.str();
+}
 } // namespace
 
 vtkSMDualVisibilityRepresentationProxy::~vtkSMDualVisibilityRepresentationProxy()
@@ -36,6 +117,13 @@ void vtkSMDualVisibilityRepresentationProxy::CreateVTKObjects()
   if (this->ObjectsCreated)
   {
     return;
+  }
+  // The first push sends every property: a loaded state's values are held to their domains
+  // here (afterwards, as each property changes).
+  auto iter = vtkSmartPointer<vtkSMPropertyIterator>::Take(this->NewPropertyIterator());
+  for (iter->Begin(); !iter->IsAtEnd(); iter->Next())
+  {
+    this->HoldToDomain(iter->GetKey());
   }
   this->Superclass::CreateVTKObjects();
   if (!this->ObjectsCreated || !this->GetSession())
@@ -60,6 +148,54 @@ void vtkSMDualVisibilityRepresentationProxy::CreateVTKObjects()
     this->ProxyManagerObserver = pxm->AddObserver(vtkCommand::UnRegisterEvent, this,
       &vtkSMDualVisibilityRepresentationProxy::ProxyUnRegistered);
   }
+}
+
+void vtkSMDualVisibilityRepresentationProxy::HoldToDomain(const char* name)
+{
+  vtkSMProperty* property = this->RestoringValue ? nullptr : this->GetProperty(name);
+  const FixedRange range = property ? FindFixedRange(property) : FixedRange();
+  if (!range.IsFixed())
+  {
+    return;
+  }
+  // The set values: a domain's own IsInDomain reads the unchecked ones, which ParaView
+  // refreshes only after this notification.
+  vtkSMPropertyHelper helper(property);
+  bool holds = true;
+  for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+  {
+    holds = holds && range.Holds(helper.GetAsDouble(i));
+  }
+  auto& accepted = this->AcceptedValues[name];
+  if (holds)
+  {
+    accepted = vtkSmartPointer<vtkSMProperty>::Take(property->NewInstance());
+    accepted->Copy(property);
+    return;
+  }
+  // Back to the last accepted value (the XML default before any), before it is pushed.
+  const std::string refused = Joined(property);
+  this->RestoringValue = true;
+  if (accepted)
+  {
+    property->Copy(accepted);
+  }
+  else
+  {
+    property->ResetToXMLDefaults();
+  }
+  this->RestoringValue = false;
+  vtkErrorMacro(<< name << " " << refused << " refused: it must be " << range.Text() << "; keeping "
+                << Joined(property) << ".");
+}
+
+void vtkSMDualVisibilityRepresentationProxy::SetPropertyModifiedFlag(const char* name, int flag)
+{
+  if (name && flag && this->ObjectsCreated) // before, the XML is being read or a state loaded
+  {
+    this->HoldToDomain(name);
+  }
+  this->Superclass::SetPropertyModifiedFlag(name, flag);
 }
 
 std::vector<vtkSMProxy*> vtkSMDualVisibilityRepresentationProxy::CurrentTimeSources()

@@ -12,6 +12,12 @@
  * it, so the display stays and draws the CT alone. It also empties PETInput when the PET
  * proxy is unregistered some other way.
  *
+ * It also holds its properties to their fixed range domains (IntRangeDomain and
+ * DoubleRangeDomain with a min or max in the XML: NumberOfBins 1 to 65536, SampleDistance
+ * >= 0). ParaView's domains only guide its GUI widgets; pvpython and state files set any
+ * value. A value outside the domain is refused with an error naming it, and the property
+ * keeps its last value, so the property, the saved state and the mapper agree.
+ *
  * @sa vtkDualVisibilityVolumeRepresentation
  */
 #ifndef vtkSMDualVisibilityRepresentationProxy_h
@@ -19,8 +25,11 @@
 
 #include "DualVisibilityRepresentationModule.h"
 #include "vtkSMRepresentationProxy.h"
+#include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
+#include <map>
+#include <string>
 #include <vector>
 
 class DUALVISIBILITYREPRESENTATION_EXPORT vtkSMDualVisibilityRepresentationProxy
@@ -36,6 +45,11 @@ protected:
   ~vtkSMDualVisibilityRepresentationProxy() override;
 
   void CreateVTKObjects() override;
+  /// Refuses a value outside a fixed range domain (see above) before it is pushed.
+  void SetPropertyModifiedFlag(const char* name, int flag) override;
+  /// Puts property @a name back to its last accepted value where it left its fixed range
+  /// domain (with an error), else remembers the value as accepted.
+  void HoldToDomain(const char* name);
 
   void TimeKeeperModified(vtkObject* caller, unsigned long event, void* data);
   void ProxyUnRegistered(vtkObject* caller, unsigned long event, void* data);
@@ -47,6 +61,8 @@ protected:
   unsigned long TimeKeeperObserver = 0;
   unsigned long ProxyManagerObserver = 0;
   std::vector<vtkWeakPointer<vtkSMProxy>> TimeSources; // as last seen
+  std::map<std::string, vtkSmartPointer<vtkSMProperty>> AcceptedValues; // last in domain
+  bool RestoringValue = false;
 
 private:
   vtkSMDualVisibilityRepresentationProxy(const vtkSMDualVisibilityRepresentationProxy&) = delete;
