@@ -38,6 +38,46 @@ def phantom_pipeline():
     return phantom
 
 
+def phantom_scene():
+    """The plugin loaded (on the server too when connected), the phantom's CT and PET shown
+    as a Dual Visibility Volume pair in a new render view, the front camera: (phantom, view,
+    display)."""
+    pv.load_plugin()
+    phantom = phantom_pipeline()
+    view = render_view()
+    display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
+    front_camera(view)
+    return phantom, view, display
+
+
+def counted_histograms(display, view):
+    """The display's histograms after a render, checked to hold some PET visibility."""
+    columns = pv.histograms(display, view)
+    check(sum(columns.get("PET visibility", [])) > 0, "no PET visibility to begin with")
+    return columns
+
+
+def save_and_reload(name, size=(240, 320)):
+    """Saves the session's state as <OUTPUT>/<name>.pvsm, resets the session, loads the plugin
+    and the state again; returns (view, the phantom, its display in the view). The display
+    must be a Dual Visibility Volume there."""
+    state = os.path.join(OUTPUT, name + ".pvsm")
+    simple.SaveState(state)
+    simple.ResetSession()
+    pv.load_plugin()
+    simple.LoadState(state)
+    view = simple.GetActiveViewOrCreate("RenderView")
+    view.ViewSize = list(size)
+    phantom = simple.FindSource("PETCTPhantom1")
+    check(phantom is not None, "the phantom is not in the state")
+    display = simple.GetDisplayProperties(phantom, view) if phantom else None
+    check(display is not None and display in view.Representations, "no CT display in the state")
+    if display is not None:
+        check(display.Representation == pv.REPRESENTATION, "representation after load: %s"
+              % display.Representation)
+    return view, phantom, display
+
+
 def render_view(size=(240, 320)):
     view = simple.CreateRenderView()
     view.ViewSize = list(size)

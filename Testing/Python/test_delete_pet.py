@@ -3,8 +3,6 @@ display in place, drawing and counting the CT alone with its settings (ROI box, 
 transfer functions); the state saved after that has the display with all of them, and
 reloads to the same histograms. (ParaView's delete used to take the CT's display with it:
 the PET property made it a dependent of the PET source.)"""
-import os
-
 from paraview import simple
 
 from dualvisibility import pv
@@ -46,18 +44,7 @@ display.UseClipPlane1 = 1
 alone = pv.histograms(display, view)
 t.check(sum(alone["CT visibility"]) > 0, "nothing counted in the ROI box")
 
-state = os.path.join(t.OUTPUT, "dualvisibility_delete_pet.pvsm")
-simple.SaveState(state)
-simple.ResetSession()
-pv.load_plugin()
-simple.LoadState(state)
-view = simple.GetActiveViewOrCreate("RenderView")
-view.ViewSize = [240, 320]
-loaded_ct = simple.FindSource("PETCTPhantom1")
-loaded = simple.GetDisplayProperties(loaded_ct, view)
-t.check(loaded is not None and loaded in view.Representations, "no CT display in the state")
-t.check(loaded.Representation == "Dual Visibility Volume", "representation after load: %s"
-        % loaded.Representation)
+view, loaded_ct, loaded = t.save_and_reload("dualvisibility_delete_pet")
 t.check(loaded.UseROI == 1 and list(loaded.ROIRotation) == [0, 0, 20], "ROI box after load")
 t.check(loaded.UseClipPlane1 == 1 and list(loaded.ClipPlane1Normal) == [0, 1, 0],
         "clip plane after load")

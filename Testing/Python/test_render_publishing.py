@@ -3,18 +3,11 @@
 Python the source says so instead of serving the last table (with several MPI ranks, where
 the representation turns it off, the reason names the ranks: test_mpi_ranks); turned on
 again, the histograms match the CPU reference."""
-from paraview import simple
-
 from dualvisibility import pv
 import dualvis_pvtest as t
 
-pv.load_plugin()
-phantom = t.phantom_pipeline()
-view = t.render_view()
-display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
-t.front_camera(view)
-before = pv.histograms(display, view)
-t.check(sum(before["PET visibility"]) > 0, "no PET visibility to begin with")
+phantom, view, display = t.phantom_scene()
+t.counted_histograms(display, view)
 
 mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
 mapper.ComputeHistogramsOff()

@@ -8,13 +8,8 @@ from paraview import simple
 from dualvisibility import pv
 import dualvis_pvtest as t
 
-pv.load_plugin()
-phantom = t.phantom_pipeline()
-view = t.render_view()
-display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
-t.front_camera(view)
-both = pv.histograms(display, view)
-t.check(sum(both["PET visibility"]) > 0, "no PET visibility to begin with")
+phantom, view, display = t.phantom_scene()
+both = t.counted_histograms(display, view)
 
 # PET input: a polygonal source. The CT alone is drawn and counted; the table says why.
 display.PETInput = None
