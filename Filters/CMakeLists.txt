@@ -13,6 +13,7 @@ set(sources
 set(nowrap_headers
   dualvisHistogramTable.h
   dualvisTransferFunctionCheck.h
+  dualvisImageGrid.h
   dualvisParallel.h
   dualvisPipeline.h)
 
@@ -20,12 +21,5 @@ vtk_module_add_module(DualVisibility::Filters
   CLASSES         ${classes}
   SOURCES         ${sources}
   NOWRAP_HEADERS  ${nowrap_headers})
-# The VTK-free core keeps its folder when installed: headers include "dualvis/VisibilityMath.h".
-vtk_module_install_headers(
-  FILES   Core/dualvis/VisibilityMath.h
-  SUBDIR  "dualvis")
-vtk_module_include(DualVisibility::Filters
-  PUBLIC
-    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_compile_options(DualVisibility::Filters
   PRIVATE ${DUALVISIBILITY_WARNINGS})

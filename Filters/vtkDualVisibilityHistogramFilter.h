@@ -37,6 +37,7 @@
 #define vtkDualVisibilityHistogramFilter_h
 
 #include "DualVisibilityFiltersModule.h"
+#include "dualvis/HistogramSettings.h" // bins, ranges, names and ROI, shared with the GPU mapper
 #include "vtkAlgorithm.h"
 
 #include <string>
@@ -111,10 +112,11 @@ public:
 
   ///@{
   /**
-   * Number of bins of both histograms. Default 256.
+   * Number of bins of both histograms, 1 to 65536. Default 256. A value outside is refused
+   * with an error (the setting is kept).
    */
-  vtkSetMacro(NumberOfBins, int);
-  vtkGetMacro(NumberOfBins, int);
+  virtual void SetNumberOfBins(int bins);
+  virtual int GetNumberOfBins() { return this->Settings.GetNumberOfBins(); }
   ///@}
 
   ///@{
@@ -144,11 +146,14 @@ public:
    * box-to-world matrix places the box (identity if none). Bounds with min > max are an
    * empty box: it counts nothing.
    */
-  vtkSetMacro(ROIEnabled, bool);
-  vtkGetMacro(ROIEnabled, bool);
+  virtual void SetROIEnabled(bool enabled);
+  virtual bool GetROIEnabled() { return this->Settings.GetROIEnabled(); }
   vtkBooleanMacro(ROIEnabled, bool);
-  vtkSetVector6Macro(ROIBounds, double);
-  vtkGetVector6Macro(ROIBounds, double);
+  virtual void SetROIBounds(
+    double xmin, double xmax, double ymin, double ymax, double zmin, double zmax);
+  virtual void SetROIBounds(const double bounds[6]);
+  virtual double* GetROIBounds() VTK_SIZEHINT(6) { return this->Settings.GetROIBounds(); }
+  VTK_WRAPEXCLUDE virtual void GetROIBounds(double bounds[6]);
   virtual void SetROIMatrix(vtkMatrix4x4*);
   vtkGetObjectMacro(ROIMatrix, vtkMatrix4x4);
   ///@}
@@ -191,13 +196,9 @@ protected:
   vtkVolumeProperty* VolumeProperties[MaximumNumberOfVolumes] = { nullptr, nullptr };
   double SampleDistance = 1.0;
   bool EarlyRayTermination = true;
-  int NumberOfBins = 256;
-  double HistogramRanges[MaximumNumberOfVolumes][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
-  bool AutomaticHistogramRanges[MaximumNumberOfVolumes] = { true, true };
-  std::string ModalityNames[MaximumNumberOfVolumes] = { "CT", "PET" };
-  bool ROIEnabled = false;
-  double ROIBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
-  vtkMatrix4x4* ROIMatrix = nullptr;
+  /// Bins, ranges, names, ROI enabled and bounds: the rules shared with the GPU mapper.
+  dualvis::HistogramSettings Settings;
+  vtkMatrix4x4* ROIMatrix = nullptr; // box to world; its rules are in Settings
   vtkPlaneCollection* ClippingPlanes = nullptr;
   double TotalAlpha = 0.0;
   double TotalVisibility[MaximumNumberOfVolumes] = { 0.0, 0.0 };

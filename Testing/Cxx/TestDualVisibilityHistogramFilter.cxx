@@ -604,8 +604,14 @@ TEST(HistogramFilterBadInput, Messages)
       rgb->AllocateScalars(VTK_FLOAT, 3);
       f->SetFirstVolumeData(rgb);
     });
-  run("zero bins", "NumberOfBins",
-    [](vtkDualVisibilityHistogramFilter* f) { f->SetNumberOfBins(0); });
+  run("singular ROI matrix", "the ROI matrix is singular",
+    [](vtkDualVisibilityHistogramFilter* f)
+    {
+      vtkNew<vtkMatrix4x4> zero;
+      zero->Zero();
+      f->ROIEnabledOn();
+      f->SetROIMatrix(zero);
+    });
   // A transfer function built from GetScalarRange() of an image with one +Inf voxel.
   run("transfer function point at inf", "CT scalar opacity transfer function has a point at",
     [](vtkDualVisibilityHistogramFilter* f)
@@ -638,6 +644,23 @@ TEST(HistogramFilterBadInput, Messages)
       auto nan = MakeUniformVolume(dims, spacing, origin, std::numeric_limits<float>::quiet_NaN());
       f->SetFirstVolumeData(nan);
     });
+}
+
+// The GPU mapper's rule (dualvis::HistogramSettings): refused with an error, the value kept.
+// (The filter used to take 0 and fail at Update, and to take any number above 65536.)
+TEST(HistogramFilterBadInput, NumberOfBinsOutOfRangeIsAnError)
+{
+  vtkNew<vtkDualVisibilityHistogramFilter> filter;
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(filter);
+  for (int bins : { 0, -5, 1000000 })
+  {
+    filter->SetNumberOfBins(bins);
+    EXPECT_EQ(filter->GetNumberOfBins(), 256) << bins;
+    EXPECT_TRUE(messages->HasError("NumberOfBins " + std::to_string(bins))) << messages->Summary();
+  }
+  filter->SetNumberOfBins(65536);
+  EXPECT_EQ(filter->GetNumberOfBins(), 65536);
 }
 
 namespace

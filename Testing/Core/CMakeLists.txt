@@ -1,0 +1,18 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
+# Tests of DualVisibility::Core (Core.*). The executable links the core and GoogleTest only:
+# that it builds (and TestCoreIsVTKFree.cxx's include check) shows the core needs no VTK.
+add_executable(DualVisibilityCoreTests
+  TestCoreIsVTKFree.cxx
+  TestHistogramSettings.cxx
+  TestSeriesGeometry.cxx
+  TestSUV.cxx
+  TestTrilinearSampler.cxx
+  TestVisibilityMath.cxx
+  TestVisibilityRayCaster.cxx)
+target_link_libraries(DualVisibilityCoreTests PRIVATE
+  DualVisibility::Core GTest::gtest_main)
+target_compile_options(DualVisibilityCoreTests PRIVATE ${DUALVISIBILITY_WARNINGS})
+gtest_discover_tests(DualVisibilityCoreTests
+  DISCOVERY_MODE PRE_TEST
+  TEST_PREFIX "Core.")
