@@ -8,7 +8,11 @@ set(shaders
   glsl/vtkDualVisibilityDeclarations.glsl
   glsl/vtkDualVisibilityPointBounds.glsl
   glsl/vtkDualVisibilityRayInit.glsl
-  glsl/vtkDualVisibilityAccumulate.glsl)
+  glsl/vtkDualVisibilityAccumulate.glsl
+  glsl/vtkDualVisibilitySkipDeclarations.glsl
+  glsl/vtkDualVisibilitySkipRayInit.glsl
+  glsl/vtkDualVisibilitySkipStep.glsl
+  glsl/vtkDualVisibilitySkipExit.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)
@@ -23,10 +27,14 @@ endforeach ()
 vtk_module_add_module(DualVisibility::Rendering
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
+                  dualvisEmptySpace.cxx
                   dualvisHistogramBuffer.cxx
+                  dualvisLevelOfDetail.cxx
                   dualvisShaderHooks.cxx
   PRIVATE_HEADERS ${shader_headers}
+                  dualvisEmptySpace.h
                   dualvisHistogramBuffer.h
+                  dualvisLevelOfDetail.h
                   dualvisShaderHooks.h)
 vtk_module_compile_options(DualVisibility::Rendering
   PRIVATE ${DUALVISIBILITY_WARNINGS})

@@ -6,6 +6,10 @@
 #include "vtkDualVisibilityDeclarations.h"
 #include "vtkDualVisibilityPointBounds.h"
 #include "vtkDualVisibilityRayInit.h"
+#include "vtkDualVisibilitySkipDeclarations.h"
+#include "vtkDualVisibilitySkipExit.h"
+#include "vtkDualVisibilitySkipRayInit.h"
+#include "vtkDualVisibilitySkipStep.h"
 
 #include <vtkShaderProperty.h>
 
@@ -32,6 +36,18 @@ const std::string SystemTag = "//VTK::System::Dec";
 const std::string MatricesTag = "//VTK::Matrices::Init";
 const std::string BoundsTest = "if (dvInsidePointBounds(texPos))";
 const std::string AccumulateMarker = "if (dvAccumulate != 0)";
+
+// Empty-space skipping: the end of VTK's ray set-up (after clipping has moved the ray's start
+// and end), the top of its ray loop, and the end of the shader.
+const std::string RayInitEndLine = "g_jitterValue = jitterValue;";
+const std::string RayLoopStart = "while (!g_exit)\n  {";
+const std::string PickingExitTag = "//VTK::Picking::Exit";
+// VTK 9.2's loop text that the skip reproduces (the advance and both stop tests, raycasterfs
+// and the Terminate::Impl text): if VTK's loop changes, skipping must not run.
+const std::string VTKLoopText[] = { "g_dataPos += g_dirStep;",
+  "any(greaterThan(max(g_dirStep, vec3(0.0))*(g_dataPos - in_texMax[0]),vec3(0.0)))",
+  "any(greaterThan(min(g_dirStep, vec3(0.0))*(g_dataPos - in_texMin[0]),vec3(0.0)))",
+  "g_currentT >= g_terminatePointMax)", "++g_currentT;" };
 
 // Input i's point bounds in texture coordinates: in_cellToPoint maps [0, 1] over the point
 // bounds to texel coordinates (a scale and a shift per axis).
@@ -63,6 +79,14 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
     declarations += "#extension GL_ARB_shader_storage_buffer_object : require\n";
     declarations += vtkDualVisibilityDeclarations;
   }
+  if (layout.Skipping)
+  {
+    if (!layout.Histograms)
+    {
+      declarations += "#extension GL_ARB_shader_storage_buffer_object : require\n";
+    }
+    declarations += vtkDualVisibilitySkipDeclarations;
+  }
   declarations += vtkDualVisibilityPointBounds;
   property->AddFragmentShaderReplacement(SystemTag, false, declarations, false);
   if (layout.Histograms)
@@ -80,6 +104,15 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
     }
     property->AddFragmentShaderReplacement(TextureRangeTest, false, BoundsTest, true);
   }
+  if (layout.Skipping)
+  {
+    property->AddFragmentShaderReplacement(RayInitEndLine, false,
+      RayInitEndLine + "\n" + std::string(vtkDualVisibilitySkipRayInit), false);
+    property->AddFragmentShaderReplacement(
+      RayLoopStart, false, RayLoopStart + "\n" + std::string(vtkDualVisibilitySkipStep), false);
+    property->AddFragmentShaderReplacement(
+      PickingExitTag, false, std::string(vtkDualVisibilitySkipExit) + PickingExitTag, false);
+  }
 }
 
 void ShaderHooks::Remove(vtkShaderProperty* property)
@@ -88,6 +121,9 @@ void ShaderHooks::Remove(vtkShaderProperty* property)
   property->ClearFragmentShaderReplacement(MatricesTag, false);
   property->ClearFragmentShaderReplacement(CompositingLine, false);
   property->ClearFragmentShaderReplacement(TextureRangeTest, false);
+  property->ClearFragmentShaderReplacement(RayInitEndLine, false);
+  property->ClearFragmentShaderReplacement(RayLoopStart, false);
+  property->ClearFragmentShaderReplacement(PickingExitTag, false);
   for (int i = 0; i < MaximumInputs; ++i)
   {
     property->ClearFragmentShaderReplacement(TexturePositionStart(i), false);
@@ -136,6 +172,24 @@ std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayou
     {
       return "the point-bounds hook (VTK's texture range test) is not in VTK's ray-cast shader "
              "for every input";
+    }
+  }
+  if (layout.Skipping)
+  {
+    for (const std::string& text : VTKLoopText)
+    {
+      if (source.find(text) == std::string::npos)
+      {
+        return "empty-space skipping: VTK's ray loop no longer reads '" + text + "'";
+      }
+    }
+    if (source.find("buffer DualVisibilityOccupancy") == std::string::npos ||
+      Count(source, "g_dvTexToOcc = dvWorldToOcc") != 1 ||
+      Count(source, "dvStepsInCell(dvCell, dvOccDims, dvEmpty)") != 1 ||
+      Count(source, "atomicAdd(dvOccupancy[0], g_dvSkipped)") != 1)
+    {
+      return "an empty-space skipping hook (VTK's '" + RayInitEndLine + "', '" + RayLoopStart +
+        "' or '" + PickingExitTag + "') is not in VTK's ray-cast shader";
     }
   }
   return "";

@@ -3,8 +3,10 @@
 #include "vtkDualVisibilityVolumeMapper.h"
 
 #include "dualvis/VisibilityMath.h"
+#include "dualvisEmptySpace.h"
 #include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
+#include "dualvisLevelOfDetail.h"
 #include "dualvisShaderHooks.h"
 #include "dualvisTransferFunctionCheck.h"
 
@@ -51,8 +53,7 @@ vtkCxxSetObjectMacro(vtkDualVisibilityVolumeMapper, ROIMatrix, vtkMatrix4x4);
 
 namespace
 {
-constexpr int MaximumInputs = 2;
-constexpr int MaximumBins = 65536;
+constexpr int MaximumInputs = dualvis::HistogramSettings::NumberOfModalities;
 // VTK 9.2's ray caster declares and applies at most this many clipping planes.
 constexpr int MaximumClippingPlanes = 8;
 
@@ -61,16 +62,20 @@ bool HasFiniteValuesOnly(vtkDataArray* array);
 
 struct vtkDualVisibilityVolumeMapper::Internals
 {
-  std::string ModalityNames[MaximumInputs] = { "CT", "PET" };
   vtkNew<vtkTable> Table;
   double Totals[MaximumInputs] = { 0.0, 0.0 };
   dualvis::HistogramBuffer Buffer;
+  dualvis::LevelOfDetailController LevelOfDetail; // image sample distance per render (issue 9)
+  dualvis::LevelOfDetailFrame Frame;              // what the render being drawn uses
+  dualvis::RayCastShaderSource RayCastSource;     // for the hook check (also with ISD != 1)
+  dualvis::EmptySpaceSkipping Skipping; // occupancy, tables and their buffer (issue 9)
   vtkWeakPointer<vtkShaderProperty> HookedProperty;   // where our shader code is installed
   dualvis::ShaderHookLayout HookedLayout;             // what it is installed for
   std::vector<dualvis::ModalityHistogram> Modalities; // binning of the render being drawn
   bool ReachedGPURender = false;
   std::string InputProblem;     // found before VTK's own checks, for a render VTK refuses
   std::set<std::string> Warned; // reasons warned about once
+  bool WarnedEmptyROI = false;  // the ROI cuboid was empty in the last render (warned then)
   // The NaN scan runs again only when an input's scalars change.
   vtkWeakPointer<vtkDataArray> Scanned[MaximumInputs];
   vtkMTimeType ScannedTime[MaximumInputs] = { 0, 0 };
@@ -91,13 +96,58 @@ struct vtkDualVisibilityVolumeMapper::Internals
 vtkDualVisibilityVolumeMapper::vtkDualVisibilityVolumeMapper()
   : Internal(new Internals)
 {
-  // Histograms must not depend on frame timing.
+  // Histograms must not depend on frame timing unless asked (level of detail, see the header).
   this->AutoAdjustSampleDistances = 0;
+  this->Internal->RayCastSource.Observe(this);
 }
 
 vtkDualVisibilityVolumeMapper::~vtkDualVisibilityVolumeMapper()
 {
   this->SetROIMatrix(nullptr);
+}
+
+void vtkDualVisibilityVolumeMapper::SetEmptySpaceSkipping(bool skipping)
+{
+  if (this->EmptySpaceSkipping != skipping)
+  {
+    this->EmptySpaceSkipping = skipping;
+    this->Modified();
+  }
+}
+
+const char* vtkDualVisibilityVolumeMapper::GetEmptySpaceSkippingOffReason()
+{
+  return this->Internal->Skipping.GetOffReason().c_str();
+}
+
+vtkTypeUInt64 vtkDualVisibilityVolumeMapper::GetLastSkippedSteps()
+{
+  return this->Internal->Skipping.SkippedSteps;
+}
+
+vtkTypeUInt64 vtkDualVisibilityVolumeMapper::GetLastTakenSteps()
+{
+  return this->Internal->Skipping.TakenSteps;
+}
+
+vtkTypeUInt64 vtkDualVisibilityVolumeMapper::GetLastEmptyRays()
+{
+  return this->Internal->Skipping.EmptyRays;
+}
+
+double vtkDualVisibilityVolumeMapper::GetLastBlockTableSeconds()
+{
+  return this->Internal->Skipping.BlockTableSeconds;
+}
+
+double vtkDualVisibilityVolumeMapper::GetLastOccupancySeconds()
+{
+  return this->Internal->Skipping.OccupancySeconds;
+}
+
+vtkIdType vtkDualVisibilityVolumeMapper::GetBlockTableBytes()
+{
+  return static_cast<vtkIdType>(this->Internal->Skipping.BlockTableBytes);
 }
 
 void vtkDualVisibilityVolumeMapper::SetComputeHistograms(bool compute)
@@ -109,59 +159,99 @@ void vtkDualVisibilityVolumeMapper::SetComputeHistograms(bool compute)
   }
 }
 
+// Bins, ranges, names and ROI: stored and checked by dualvis::HistogramSettings, as the CPU
+// reference's are.
 void vtkDualVisibilityVolumeMapper::SetHistogramRange(int port, double low, double high)
 {
-  if (port < 0 || port >= MaximumInputs)
+  if (!dualvis::HistogramSettings::IsModality(port))
   {
     vtkErrorMacro(<< "Input port " << port << " is not 0 or 1.");
     return;
   }
-  this->HistogramRanges[port][0] = low;
-  this->HistogramRanges[port][1] = high;
-  this->AutomaticHistogramRanges[port] = false;
-  this->Modified();
+  if (this->Settings.SetHistogramRange(port, low, high))
+  {
+    this->Modified();
+  }
 }
 
 void vtkDualVisibilityVolumeMapper::GetHistogramRange(int port, double range[2])
 {
-  if (port >= 0 && port < MaximumInputs)
-  {
-    range[0] = this->HistogramRanges[port][0];
-    range[1] = this->HistogramRanges[port][1];
-  }
+  this->Settings.GetHistogramRange(port, range);
 }
 
 void vtkDualVisibilityVolumeMapper::SetAutomaticHistogramRange(int port, bool automatic)
 {
-  if (port >= 0 && port < MaximumInputs && this->AutomaticHistogramRanges[port] != automatic)
+  if (this->Settings.SetAutomaticHistogramRange(port, automatic))
   {
-    this->AutomaticHistogramRanges[port] = automatic;
     this->Modified();
   }
 }
 
 bool vtkDualVisibilityVolumeMapper::GetAutomaticHistogramRange(int port)
 {
-  return port >= 0 && port < MaximumInputs && this->AutomaticHistogramRanges[port];
+  return this->Settings.GetAutomaticHistogramRange(port);
 }
 
 void vtkDualVisibilityVolumeMapper::SetModalityName(int port, const char* name)
 {
-  if (port < 0 || port >= MaximumInputs || !name || !*name)
+  const std::string problem = dualvis::HistogramSettings::CheckModalityName(port, name);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "A modality name must be non-empty, for input port 0 or 1.");
+    vtkErrorMacro(<< "Modality name refused: " << problem << ".");
     return;
   }
-  if (this->Internal->ModalityNames[port] != name)
+  if (this->Settings.SetModalityName(port, name))
   {
-    this->Internal->ModalityNames[port] = name;
     this->Modified();
   }
 }
 
 const char* vtkDualVisibilityVolumeMapper::GetModalityName(int port)
 {
-  return port >= 0 && port < MaximumInputs ? this->Internal->ModalityNames[port].c_str() : nullptr;
+  return this->Settings.GetModalityName(port);
+}
+
+void vtkDualVisibilityVolumeMapper::SetROIEnabled(bool enabled)
+{
+  if (this->Settings.SetROIEnabled(enabled))
+  {
+    this->Modified();
+  }
+}
+
+void vtkDualVisibilityVolumeMapper::SetROIBounds(
+  double xmin, double xmax, double ymin, double ymax, double zmin, double zmax)
+{
+  const double bounds[6] = { xmin, xmax, ymin, ymax, zmin, zmax };
+  this->SetROIBounds(bounds);
+}
+
+void vtkDualVisibilityVolumeMapper::SetROIBounds(const double bounds[6])
+{
+  if (this->Settings.SetROIBounds(bounds))
+  {
+    this->Modified();
+  }
+}
+
+void vtkDualVisibilityVolumeMapper::GetROIBounds(double bounds[6])
+{
+  std::copy_n(this->Settings.GetROIBounds(), 6, bounds);
+}
+
+bool vtkDualVisibilityVolumeMapper::GetLastRenderApproximate()
+{
+  return this->Internal->Frame.Approximate();
+}
+
+double vtkDualVisibilityVolumeMapper::GetLastImageSampleDistance()
+{
+  return this->Internal->Frame.ImageSampleDistance;
+}
+
+double vtkDualVisibilityVolumeMapper::GetLastPixelsPerRay()
+{
+  return this->Internal->Frame.PixelsPerRay();
 }
 
 vtkTable* vtkDualVisibilityVolumeMapper::GetHistogramTable()
@@ -183,20 +273,20 @@ vtkMTimeType vtkDualVisibilityVolumeMapper::GetMTime()
 void vtkDualVisibilityVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internal->Buffer.Release(window);
+  this->Internal->Skipping.Release(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
 void vtkDualVisibilityVolumeMapper::SetNumberOfBins(int bins)
 {
-  if (bins < 1 || bins > MaximumBins)
+  const std::string problem = dualvis::HistogramSettings::CheckNumberOfBins(bins);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "NumberOfBins " << bins << " refused: it must be 1 to " << MaximumBins
-                  << "; keeping " << this->NumberOfBins << ".");
+    vtkErrorMacro(<< problem << "; keeping " << this->Settings.GetNumberOfBins() << ".");
     return;
   }
-  if (this->NumberOfBins != bins)
+  if (this->Settings.SetNumberOfBins(bins))
   {
-    this->NumberOfBins = bins;
     this->Modified();
   }
 }
@@ -271,8 +361,8 @@ void vtkDualVisibilityVolumeMapper::SetInvalid(const std::string& reason)
 std::string vtkDualVisibilityVolumeMapper::FindRefusal(vtkVolume*)
 {
   // With a fixed sample distance VTK marches in steps of it: 0 or NaN would take minutes.
-  const bool fixedDistance =
-    !this->AutoAdjustSampleDistances && !this->LockSampleDistanceToInputSpacing;
+  // (VTK's own AutoAdjustSampleDistances, which would replace it, is never passed on: Render.)
+  const bool fixedDistance = !this->LockSampleDistanceToInputSpacing;
   if (fixedDistance && !(this->SampleDistance > 0.0f && std::isfinite(this->SampleDistance)))
   {
     std::ostringstream why;
@@ -317,7 +407,7 @@ void vtkDualVisibilityVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       ? vtkDataSet::SafeDownCast(this->GetInputDataObject(port, 0))
       : nullptr;
     const std::string which =
-      "input " + std::to_string(port) + " (" + internal.ModalityNames[port] + ")";
+      "input " + std::to_string(port) + " (" + this->Settings.GetModalityName(port) + ")";
     if (!input)
     {
       internal.InputProblem = multi ? "the vtkMultiVolume has a volume on port " +
@@ -341,7 +431,27 @@ void vtkDualVisibilityVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   internal.ReachedGPURender = false;
+  // Level of detail: this render's ImageSampleDistance (dualvisLevelOfDetail.h); VTK's own
+  // AutoAdjustSampleDistances (which would replace SampleDistance) is hidden from VTK.
+  const float imageSampleDistance = this->ImageSampleDistance;
+  const vtkTypeBool autoAdjust = this->AutoAdjustSampleDistances;
+  dualvis::LevelOfDetailRequest lod;
+  lod.AutoAdjust = autoAdjust != 0;
+  lod.Interactive = ren->GetRenderWindow() &&
+    ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate;
+  lod.AllocatedSeconds = vol->GetAllocatedRenderTime();
+  lod.ImageSampleDistance = imageSampleDistance;
+  lod.MinimumImageSampleDistance = this->MinimumImageSampleDistance;
+  lod.MaximumImageSampleDistance = this->MaximumImageSampleDistance;
+  int origin[2];
+  ren->GetTiledSizeAndOrigin(lod.Pixels, lod.Pixels + 1, origin, origin + 1);
+  internal.Frame = internal.LevelOfDetail.Choose(lod);
+  this->ImageSampleDistance = internal.Frame.ImageSampleDistance;
+  this->AutoAdjustSampleDistances = 0;
   this->Superclass::Render(ren, vol);
+  this->ImageSampleDistance = imageSampleDistance;
+  this->AutoAdjustSampleDistances = autoAdjust;
+  internal.LevelOfDetail.Record(internal.Frame, this->TimeToDraw);
   if (!internal.ReachedGPURender && this->ComputeHistograms)
   {
     this->SetInvalid(internal.InputProblem.empty()
@@ -372,7 +482,7 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
           input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
       : nullptr;
     const std::string which =
-      "input " + std::to_string(port) + " (" + internal.ModalityNames[port] + ")";
+      "input " + std::to_string(port) + " (" + this->Settings.GetModalityName(port) + ")";
     if (!scalars)
     {
       return which + " has no scalars to render";
@@ -394,7 +504,7 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
   {
     vtkVolume* volume = multiMode ? multi->GetVolume(port) : vol;
     const std::string badFunction = dualvis::FindNonFiniteTransferFunctionPoint(
-      volume ? volume->GetProperty() : nullptr, internal.ModalityNames[port]);
+      volume ? volume->GetProperty() : nullptr, this->Settings.GetModalityName(port));
     if (!badFunction.empty())
     {
       return badFunction;
@@ -409,10 +519,6 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
   if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     return "visibility needs composite blending (the blend mode is not composite)";
-  }
-  if (this->ImageSampleDistance != 1.0f)
-  {
-    return "ImageSampleDistance is not 1: fewer rays are cast than pixels drawn";
   }
   if (this->UseDepthPass)
   {
@@ -429,10 +535,11 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
     return std::to_string(planes) + " clipping planes are set; VTK's ray caster applies at most " +
       std::to_string(MaximumClippingPlanes) + " (its image is wrong too)";
   }
-  if (this->ROIEnabled && this->ROIMatrix && this->ROIMatrix->Determinant() == 0.0)
+  const std::string settingsProblem =
+    this->Settings.Validate(this->ROIMatrix ? this->ROIMatrix->GetData() : nullptr);
+  if (!settingsProblem.empty())
   {
-    return "the ROI matrix is singular (the box has no volume); use empty ROIBounds "
-           "(min > max) to count nothing";
+    return settingsProblem;
   }
   if (vol->GetPropertyKeys() && vol->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
@@ -448,7 +555,8 @@ std::string vtkDualVisibilityVolumeMapper::SetHistogramUniforms(
   std::string reason;
   internal.Modalities.clear();
   vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
-  uniforms->SetUniformi("dvNumberOfBins", this->NumberOfBins);
+  const int bins = this->Settings.GetNumberOfBins();
+  uniforms->SetUniformi("dvNumberOfBins", bins);
   uniforms->SetUniformf("dvFixedPointScale", static_cast<float>(dualvis::FixedPointScale));
   for (int port = 0; port < MaximumInputs; ++port)
   {
@@ -461,35 +569,38 @@ std::string vtkDualVisibilityVolumeMapper::SetHistogramUniforms(
         this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
       double data[2];
       scalars->GetFiniteRange(data, 0);
-      double range[2];
-      if (dualvis::ResolveHistogramRange(this->AutomaticHistogramRanges[port],
-            this->HistogramRanges[port], data, range) == dualvis::RangeStatus::Invalid)
+      const dualvis::ResolvedRange resolved = this->Settings.ResolveRange(port, data);
+      if (resolved.Status == dualvis::RangeStatus::Invalid)
       {
-        reason = "the histogram range of input " + std::to_string(port) + " is empty";
-        range[0] = 0.0;
-        range[1] = 1.0;
+        reason = resolved.Message + " (input " + std::to_string(port) + ")";
       }
-      const double binsPerUnit = this->NumberOfBins / (range[1] - range[0]);
+      const double* range = resolved.Range;
+      const double binsPerUnit = bins / (range[1] - range[0]);
       map[0] = static_cast<float>((data[1] - data[0]) * binsPerUnit);
       map[1] = static_cast<float>((data[0] - range[0]) * binsPerUnit);
-      internal.Modalities.push_back({ internal.ModalityNames[port],
-        dualvis::HistogramBinning(range[0], range[1], this->NumberOfBins),
-        dualvis::VisibilityHistogram(this->NumberOfBins) });
+      internal.Modalities.push_back(dualvis::MakeModalityHistogram(this->Settings, port, resolved));
     }
     uniforms->SetUniform2f(port == 0 ? "dvBinMap0" : "dvBinMap1", map);
   }
-  uniforms->SetUniformi("dvROIEnabled", this->ROIEnabled ? 1 : 0);
-  const float roiMin[3] = { static_cast<float>(this->ROIBounds[0]),
-    static_cast<float>(this->ROIBounds[2]), static_cast<float>(this->ROIBounds[4]) };
-  const float roiMax[3] = { static_cast<float>(this->ROIBounds[1]),
-    static_cast<float>(this->ROIBounds[3]), static_cast<float>(this->ROIBounds[5]) };
+  const dualvis::ResolvedROI roi =
+    this->Settings.ResolveROI(this->ROIMatrix ? this->ROIMatrix->GetData() : nullptr);
+  // An empty box is a state, not an error: it counts nothing (valid zero totals), warned each
+  // time it becomes empty, as the CPU reference warns.
+  if (roi.Enabled && roi.Empty && !internal.WarnedEmptyROI)
+  {
+    vtkWarningMacro(<< "The ROI cuboid is empty (min > max on an axis, or a box of zero size): "
+                       "nothing is counted, the histograms are zero.");
+  }
+  internal.WarnedEmptyROI = roi.Enabled && roi.Empty;
+  uniforms->SetUniformi("dvROIEnabled", roi.Enabled ? 1 : 0);
+  const float roiMin[3] = { static_cast<float>(roi.Bounds[0]), static_cast<float>(roi.Bounds[2]),
+    static_cast<float>(roi.Bounds[4]) };
+  const float roiMax[3] = { static_cast<float>(roi.Bounds[1]), static_cast<float>(roi.Bounds[3]),
+    static_cast<float>(roi.Bounds[5]) };
   uniforms->SetUniform3f("dvROIMin", roiMin);
   uniforms->SetUniform3f("dvROIMax", roiMax);
   vtkNew<vtkMatrix4x4> worldToBox;
-  if (this->ROIMatrix)
-  {
-    vtkMatrix4x4::Invert(this->ROIMatrix, worldToBox);
-  }
+  worldToBox->DeepCopy(roi.WorldToBox);
   worldToBox->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
   uniforms->SetUniformMatrix("dvWorldToBox", worldToBox);
   return reason;
@@ -500,11 +611,12 @@ void vtkDualVisibilityVolumeMapper::FillTable(const std::vector<std::uint32_t>& 
   Internals& internal = *this->Internal;
   internal.Table->Initialize();
   std::fill_n(internal.Totals, MaximumInputs, 0.0);
+  const int bins = this->Settings.GetNumberOfBins();
   for (std::size_t m = 0; m < internal.Modalities.size() && static_cast<int>(m) < inputs; ++m)
   {
-    for (int b = 0; b < this->NumberOfBins; ++b)
+    for (int b = 0; b < bins; ++b)
     {
-      const std::size_t w = 2 * (m * this->NumberOfBins + b);
+      const std::size_t w = 2 * (m * bins + b);
       const std::uint64_t sum =
         static_cast<std::uint64_t>(words[w]) | (static_cast<std::uint64_t>(words[w + 1]) << 32);
       internal.Modalities[m].Histogram.AddFixedPoint(b, sum);
@@ -512,6 +624,12 @@ void vtkDualVisibilityVolumeMapper::FillTable(const std::vector<std::uint32_t>& 
     internal.Totals[m] = internal.Modalities[m].Histogram.GetTotal();
   }
   dualvis::FillHistogramTable(internal.Modalities, internal.Table);
+  std::vector<std::string> names; // exact fixed-point sums, scaled here to pixels (issue 9)
+  for (const dualvis::ModalityHistogram& m : internal.Modalities)
+  {
+    names.push_back(m.Name);
+  }
+  dualvis::ApplyLevelOfDetail(internal.Frame, names, internal.Table, internal.Totals);
 }
 
 void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
@@ -536,6 +654,12 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     if (internal.HookedProperty)
     {
       internal.HookedProperty->GetFragmentCustomUniforms()->SetUniformi("dvAccumulate", 0);
+      if (internal.HookedLayout.Skipping)
+      {
+        // No occupancy buffer is bound for a picking pass: it marches every step.
+        internal.HookedProperty->GetFragmentCustomUniforms()->SetUniformi("dvSkipEnabled", 0);
+        internal.HookedProperty->GetFragmentCustomUniforms()->SetUniformi("dvCountSkips", 0);
+      }
     }
     this->Superclass::GPURender(ren, vol);
     return;
@@ -556,6 +680,7 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   layout.Inputs = std::max(inputs, 1);
   layout.MultiVolume = multiMode;
   layout.Histograms = this->ComputeHistograms && supported;
+  layout.Skipping = this->EmptySpaceSkipping && supported;
   if (internal.HookedProperty &&
     (internal.HookedProperty != shaderProperty || internal.HookedLayout != layout))
   {
@@ -565,12 +690,14 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   if (!internal.HookedProperty)
   {
     dualvis::ShaderHooks::Install(shaderProperty, layout);
+    internal.RayCastSource.Forget();
     internal.HookedProperty = shaderProperty;
     internal.HookedLayout = layout;
   }
 
   // --- Uniforms, and the buffer bound at block binding 0 -----------------------------------
-  const std::size_t words = 2 * static_cast<std::size_t>(MaximumInputs) * this->NumberOfBins;
+  const std::size_t words =
+    2 * static_cast<std::size_t>(MaximumInputs) * this->Settings.GetNumberOfBins();
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   bool prepared = false;
   if (layout.Histograms)
@@ -586,20 +713,32 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     uniforms->SetUniformi("dvAccumulate", reason.empty() ? 1 : 0);
   }
+  if (layout.Skipping)
+  {
+    internal.Skipping.Prepare(this, vol, renWin, uniforms, multiMode, inputs);
+  }
+  else
+  {
+    internal.Skipping.SetOff(supported ? "EmptySpaceSkipping is off"
+                                       : "no OpenGL 4.3 / GL_ARB_shader_storage_buffer_object");
+  }
   {
     // One fragment per pixel: multisampling would run the ray caster on edge pixels twice.
     vtkOpenGLState* state = renWin->GetState();
     vtkOpenGLState::ScopedglEnableDisable multisample(state, GL_MULTISAMPLE);
     state->vtkglDisable(GL_MULTISAMPLE);
+    internal.RayCastSource.BeginFrame();
     this->Superclass::GPURender(ren, vol);
+  }
+  if (layout.Skipping)
+  {
+    internal.Skipping.Finish(this);
   }
 
   // --- Did every hook land in the shader VTK compiled? --------------------------------------
   std::string hookProblem;
-  vtkShaderProgram* program = renWin->GetShaderCache()->GetLastShaderBound();
-  const std::string source = program && program->GetFragmentShader()
-    ? program->GetFragmentShader()->GetSource()
-    : std::string();
+  const std::string source =
+    internal.RayCastSource.Read(renWin->GetShaderCache()->GetLastShaderBound());
   if (!dualvis::ShaderHooks::IsRayCastShader(source))
   {
     hookProblem = "the ray-cast shader VTK used could not be read to check our hooks";
@@ -652,25 +791,30 @@ void vtkDualVisibilityVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeHistograms: " << (this->ComputeHistograms ? "On" : "Off") << "\n";
-  os << indent << "NumberOfBins: " << this->NumberOfBins << "\n";
+  os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "NumberOfBins: " << this->Settings.GetNumberOfBins() << "\n";
   for (int port = 0; port < MaximumInputs; ++port)
   {
-    os << indent << "Input " << port << " (" << this->Internal->ModalityNames[port]
+    os << indent << "Input " << port << " (" << this->Settings.GetModalityName(port)
        << "): histogram range ";
-    if (this->AutomaticHistogramRanges[port])
+    double range[2];
+    this->Settings.GetHistogramRange(port, range);
+    if (this->Settings.GetAutomaticHistogramRange(port))
     {
       os << "automatic\n";
     }
     else
     {
-      os << this->HistogramRanges[port][0] << " to " << this->HistogramRanges[port][1] << "\n";
+      os << range[0] << " to " << range[1] << "\n";
     }
   }
-  os << indent << "ROIEnabled: " << (this->ROIEnabled ? "On" : "Off") << "\n";
-  os << indent << "ROIBounds: " << this->ROIBounds[0] << " " << this->ROIBounds[1] << " "
-     << this->ROIBounds[2] << " " << this->ROIBounds[3] << " " << this->ROIBounds[4] << " "
-     << this->ROIBounds[5] << "\n";
+  const double* roi = this->Settings.GetROIBounds();
+  os << indent << "ROIEnabled: " << (this->Settings.GetROIEnabled() ? "On" : "Off") << "\n";
+  os << indent << "ROIBounds: " << roi[0] << " " << roi[1] << " " << roi[2] << " " << roi[3] << " "
+     << roi[4] << " " << roi[5] << "\n";
   os << indent << "ROIMatrix: " << this->ROIMatrix << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "LastRender: " << dualvis::DescribeLevelOfDetail(this->Internal->Frame) << "\n";
   os << indent << "HistogramsValid: " << (this->HistogramsValid ? "yes" : "no") << "\n";
   if (!this->HistogramsValid)
   {

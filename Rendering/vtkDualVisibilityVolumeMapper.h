@@ -31,7 +31,7 @@
  * histograms cannot be right, they are marked invalid (GetHistogramsValid(),
  * GetInvalidReason(), an empty table with field data "InvalidReason") and a warning names the
  * reason once: no OpenGL 4.3 / GL_ARB_shader_storage_buffer_object, blend modes other than
- * composite, ImageSampleDistance other than 1, the depth pass, volumetric depth peeling (ray
+ * composite, the depth pass, volumetric depth peeling (ray
  * segments over several passes), cropping in multi-volume mode (VTK renders nothing),
  * more than 8 clipping planes, a singular ROI matrix, an input that is missing, empty, of an
  * unsupported type, multi-component or holds NaN or infinite values, a render VTK did not
@@ -41,8 +41,23 @@
  * Multisampling is turned off for this mapper's draw (it would run the ray caster more than
  * once on edge pixels). Hardware selection (picking) passes leave the histograms as they were.
  *
- * AutoAdjustSampleDistances is off by default here (VTK's default is on), so that the
- * histograms do not depend on frame timing; set SampleDistance instead.
+ * Level of detail while interacting: ImageSampleDistance k != 1 casts fewer rays than pixels
+ * (VTK 9.2: a trunc(W / k) x trunc(H / k) target, stretched over the viewport); the
+ * histograms of such a render are scaled by the exact pixels per ray, (W * H) / (rays cast),
+ * so that totals compare with a still frame, and flagged in the table's field data:
+ * "Approximate" (1), "ImageSampleDistance" (the k used), "PixelsPerRay" (the scale),
+ * "Interactive", and "LevelOfDetail" (a sentence). Accumulation stays exact per ray; the
+ * read-back values are scaled. With AutoAdjustSampleDistances on (off by default here, on in
+ * VTK), renders whose window's DesiredUpdateRate is at least InteractiveUpdateRate (a camera
+ * being dragged: vtkInteractorStyle sets the interactor's DesiredUpdateRate, ParaView's
+ * interactive render sets 5) pick k between Minimum- and MaximumImageSampleDistance to fit the
+ * volume's allocated render time, from the measured cost of a ray; other renders use
+ * ImageSampleDistance as set (1: exact). This is what vtkGPUVolumeRayCastMapper.h documents
+ * for AutoAdjustSampleDistances; VTK 9.2's own implementation instead replaces SampleDistance
+ * by the smallest voxel spacing over a reduction factor, still frames included, so the flag is
+ * never passed on to VTK: SampleDistance is the step of every render. A coarser step would
+ * need no scaling (visibility is per ray and opacity correction follows the step) but misses
+ * thin structures; it is not used.
  *
  * @sa vtkDualVisibilityHistogramFilter vtkMultiVolume
  */
@@ -50,6 +65,7 @@
 #define vtkDualVisibilityVolumeMapper_h
 
 #include "DualVisibilityRenderingModule.h"
+#include "dualvis/HistogramSettings.h" // bins, ranges, names and ROI, shared with the CPU reference
 #include "vtkCommand.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
@@ -89,11 +105,40 @@ public:
 
   ///@{
   /**
+   * Empty-space skipping and tight ray bounds. Default on. Rays skip, in whole steps from their
+   * own start (the same float additions as VTK's loop, without texture reads), the blocks where
+   * every input is fully transparent under the current scalar opacity functions, and start
+   * and end in the box of blocks where some input can be visible: every sample taken sits
+   * where it would without skipping and every sample not taken has opacity 0, so image and
+   * histograms are bit-identical with it off. It does not run (every step is marched) for
+   * blend modes other than composite, masks, RenderToImage, the depth pass, depth peeling, 2D
+   * transfer functions, cell scalars, NaN scalars or without shader storage buffers; then
+   * GetEmptySpaceSkippingOffReason() says why. The occupancy follows every transfer-function
+   * edit; block tables (min/max per 8^3 points) are rebuilt when the data change.
+   */
+  void SetEmptySpaceSkipping(bool skipping);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  /// Last render: "" if skipping ran, else why not.
+  const char* GetEmptySpaceSkippingOffReason();
+  /// Last render with skipping: ray steps skipped, steps sampled, and rays that found nothing
+  /// visible at their start (all 0 when skipping did not run).
+  vtkTypeUInt64 GetLastSkippedSteps();
+  vtkTypeUInt64 GetLastTakenSteps();
+  vtkTypeUInt64 GetLastEmptyRays();
+  /// Seconds of the last block-table build and of the last occupancy update; table bytes.
+  double GetLastBlockTableSeconds();
+  double GetLastOccupancySeconds();
+  vtkIdType GetBlockTableBytes();
+  ///@}
+
+  ///@{
+  /**
    * Number of bins of both histograms, 1 to 65536. Default 256. A value outside is refused
    * with an error (the setting is kept).
    */
   void SetNumberOfBins(int bins);
-  vtkGetMacro(NumberOfBins, int);
+  virtual int GetNumberOfBins() { return this->Settings.GetNumberOfBins(); }
   ///@}
 
   ///@{
@@ -122,11 +167,14 @@ public:
    * zmin, zmax) in the box frame; the box-to-world matrix places it (identity if none).
    * Bounds with min > max are empty: nothing is counted.
    */
-  vtkSetMacro(ROIEnabled, bool);
-  vtkGetMacro(ROIEnabled, bool);
+  virtual void SetROIEnabled(bool enabled);
+  virtual bool GetROIEnabled() { return this->Settings.GetROIEnabled(); }
   vtkBooleanMacro(ROIEnabled, bool);
-  vtkSetVector6Macro(ROIBounds, double);
-  vtkGetVector6Macro(ROIBounds, double);
+  virtual void SetROIBounds(
+    double xmin, double xmax, double ymin, double ymax, double zmin, double zmax);
+  virtual void SetROIBounds(const double bounds[6]);
+  virtual double* GetROIBounds() VTK_SIZEHINT(6) { return this->Settings.GetROIBounds(); }
+  VTK_WRAPEXCLUDE virtual void GetROIBounds(double bounds[6]);
   virtual void SetROIMatrix(vtkMatrix4x4*);
   vtkGetObjectMacro(ROIMatrix, vtkMatrix4x4);
   ///@}
@@ -141,6 +189,26 @@ public:
   const char* GetInvalidReason() { return this->InvalidReason.c_str(); }
   double GetTotalVisibility(int port);
   double GetLastReadBackSeconds() { return this->LastReadBackSeconds; }
+  ///@}
+
+  ///@{
+  /**
+   * A render counts as interactive when the render window's DesiredUpdateRate is at least
+   * this (frames per second), as in vtkSmartVolumeMapper. Default 1. Only with
+   * AutoAdjustSampleDistances on does an interactive render coarsen (see the class notes).
+   */
+  vtkSetClampMacro(InteractiveUpdateRate, double, 1.0e-10, 1.0e10);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  ///@}
+
+  ///@{
+  /**
+   * Level of detail of the last render: whether its histograms are scaled (fewer or more
+   * rays than pixels), the image sample distance it used, and the pixels per ray.
+   */
+  bool GetLastRenderApproximate();
+  double GetLastImageSampleDistance();
+  double GetLastPixelsPerRay();
   ///@}
 
   /// Checks what VTK cannot be trusted with, then renders; the table is replaced every time.
@@ -167,15 +235,14 @@ protected:
   void SetInvalid(const std::string& reason);
 
   bool ComputeHistograms = true;
-  int NumberOfBins = 256;
-  double HistogramRanges[2][2] = { { 0.0, 1.0 }, { 0.0, 1.0 } };
-  bool AutomaticHistogramRanges[2] = { true, true };
-  bool ROIEnabled = false;
-  double ROIBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
-  vtkMatrix4x4* ROIMatrix = nullptr;
+  bool EmptySpaceSkipping = true;
+  /// Bins, ranges, names, ROI enabled and bounds: the rules shared with the CPU reference.
+  dualvis::HistogramSettings Settings;
+  vtkMatrix4x4* ROIMatrix = nullptr; // box to world; its rules are in Settings
   bool HistogramsValid = false;
   std::string InvalidReason;
   double LastReadBackSeconds = 0.0;
+  double InteractiveUpdateRate = 1.0;
 
 private:
   vtkDualVisibilityVolumeMapper(const vtkDualVisibilityVolumeMapper&) = delete;

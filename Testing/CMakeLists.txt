@@ -6,6 +6,9 @@ include(GoogleTest)
 get_filename_component(DUALVISIBILITY_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(DUALVISIBILITY_DATA_DIR "${DUALVISIBILITY_DATA_DIR}" CACHE PATH "Real PET-CT test data")
 
+# The VTK-free core: its own executable, no VTK linked.
+add_subdirectory(Core)
+
 add_library(DualVisibilityTestHelpers STATIC
   Cxx/dualvisTestScenes.cxx)
 target_include_directories(DualVisibilityTestHelpers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
@@ -15,7 +18,6 @@ target_link_libraries(DualVisibilityTestHelpers PUBLIC
 target_compile_options(DualVisibilityTestHelpers PRIVATE ${DUALVISIBILITY_WARNINGS})
 
 add_executable(DualVisibilityFiltersTests
-  Cxx/TestVisibilityMath.cxx
   Cxx/TestPETCTPhantomSource.cxx
   Cxx/TestDualVisibilityHistogramFilter.cxx)
 target_link_libraries(DualVisibilityFiltersTests PRIVATE
@@ -37,12 +39,15 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python
                           test_representation test_state test_client_server test_gui
                           test_sweep test_no_pet test_stale_tables test_render_publishing
-                          test_two_views test_delete_pet test_plugin_twice)
+                          test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
+                          test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")
     set_tests_properties("pvpython.${script}" PROPERTIES ENVIRONMENT "${pv_env}")
   endforeach ()
+  # mpiexec -np 2 pvserver: skipped (125) only where mpiexec cannot start two processes.
+  set_tests_properties(pvpython.test_mpi_ranks PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 300)
 endif ()
 
 add_subdirectory(Benchmarks)
@@ -51,7 +56,9 @@ add_subdirectory(Benchmarks)
 add_executable(DualVisibilityRenderingTests
   Cxx/dualvisGPUScene.cxx
   Cxx/TestDualVisibilityVolumeMapper.cxx
-  Cxx/TestDualVisibilityMapperHardening.cxx)
+  Cxx/TestDualVisibilityMapperHardening.cxx
+  Cxx/TestEmptySpaceSkipping.cxx
+  Cxx/TestLevelOfDetail.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore

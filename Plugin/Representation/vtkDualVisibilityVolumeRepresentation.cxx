@@ -51,6 +51,19 @@ bool HasPoints(vtkImageData* image)
   return image && image->GetNumberOfPoints() > 0;
 }
 
+// Whether the ROI box (the CT's bounds scaled by @a scale) has a zero edge: it holds nothing.
+bool IsZeroSizeBox(const double bounds[6], const double scale[3])
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if ((bounds[2 * axis + 1] - bounds[2 * axis]) * scale[axis] == 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // A source that ignores the piece request gives every rank the whole volume: ranks other
 // than the first then keep nothing (the copies would be drawn over each other, and ordered
 // compositing cannot split identical bounds).
@@ -107,6 +120,10 @@ vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
   // the view (RenderEnded), also when the mapper did not count or draw.
   this->Mapper->AddObserver(vtkDualVisibilityVolumeMapper::HistogramsUpdatedEvent, this,
     &vtkDualVisibilityVolumeRepresentation::HistogramsCounted);
+  // Level of detail: vtkPVRenderView::InteractiveRender sets the window's DesiredUpdateRate to
+  // 5, StillRender to 0.002; the mapper coarsens ImageSampleDistance on the first to fit the
+  // allocated time (tables flagged "Approximate") and renders the second exactly.
+  this->Mapper->AutoAdjustSampleDistancesOn();
 
   auto* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
@@ -396,17 +413,28 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
   this->Mapper->SetSampleDistance(static_cast<float>(sampleDistance));
 
   // The ROI box: the CT's bounds, then Scale, Rotate (Z, X, Y), Translate as ParaView's widget.
+  // A box of zero size (the widget's Scale 0 on an axis, or a flat CT) holds nothing: the
+  // mapper gets an empty box (min > max), which counts nothing, not a singular matrix.
   this->Mapper->SetROIEnabled(this->UseROI);
-  this->Mapper->SetROIBounds(this->DataBounds);
-  vtkNew<vtkTransform> boxToWorld;
-  boxToWorld->Translate(this->ROIPosition);
-  boxToWorld->RotateZ(this->ROIRotation[2]);
-  boxToWorld->RotateX(this->ROIRotation[0]);
-  boxToWorld->RotateY(this->ROIRotation[1]);
-  boxToWorld->Scale(this->ROIScale);
-  vtkNew<vtkMatrix4x4> matrix;
-  matrix->DeepCopy(boxToWorld->GetMatrix());
-  this->Mapper->SetROIMatrix(matrix);
+  if (IsZeroSizeBox(this->DataBounds, this->ROIScale))
+  {
+    const double empty[6] = { 1.0, 0.0, 1.0, 0.0, 1.0, 0.0 };
+    this->Mapper->SetROIBounds(empty);
+    this->Mapper->SetROIMatrix(nullptr);
+  }
+  else
+  {
+    this->Mapper->SetROIBounds(this->DataBounds);
+    vtkNew<vtkTransform> boxToWorld;
+    boxToWorld->Translate(this->ROIPosition);
+    boxToWorld->RotateZ(this->ROIRotation[2]);
+    boxToWorld->RotateX(this->ROIRotation[0]);
+    boxToWorld->RotateY(this->ROIRotation[1]);
+    boxToWorld->Scale(this->ROIScale);
+    vtkNew<vtkMatrix4x4> matrix;
+    matrix->DeepCopy(boxToWorld->GetMatrix());
+    this->Mapper->SetROIMatrix(matrix);
+  }
 
   this->Mapper->RemoveAllClippingPlanes();
   for (int i = 0; i < 2; ++i)
