@@ -45,7 +45,9 @@ def phantom_scene():
     pv.load_plugin()
     phantom = phantom_pipeline()
     view = render_view()
-    display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
+    # No colour bars: ParaView places their labels a pixel apart after a state reload.
+    display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view,
+                           colour_bars=False)
     front_camera(view)
     return phantom, view, display
 

@@ -1,10 +1,13 @@
 """The real ParaView GUI under Xvfb. pvpython builds the scene (the phantom CT shown with the
-Dual Visibility Volume representation and its PET, a ROI box, and a line chart of the
-Visibility Histograms beside it) and saves it as a state file; `paraview --state` opens it
-with the plugin on PV_PLUGIN_PATH; a screenshot of the whole X screen (ImageMagick's import)
-is taken once the window is up, then the GUI is closed. The charts come from
-dualvisibility.pv.show_histogram_charts: CT in HU and PET in SUV. The screenshot must show a rendering
-and a chart, not an empty window."""
+Dual Visibility Volume representation and its PET, a ROI box, and line charts of the Visibility
+Histograms beside it, from dualvisibility.pv.show_histogram_charts: CT in HU and PET in SUV)
+and saves it as a state file. `paraview --script` then runs a probe inside the GUI process,
+with the plugin on PV_PLUGIN_PATH: it loads the state into the GUI's own views and checks,
+there, that both charts show the histogram source of the display in that render view, that
+the table it draws holds PET visibility, and that raising the PET threshold through the
+display lowers the PET visibility and changes the drawn PET chart (an empty or broken chart
+would not change). A screenshot of the whole X screen is kept to look at."""
+import json
 import os
 import shutil
 import subprocess
@@ -15,6 +18,59 @@ from paraview import simple
 
 from dualvisibility import pv
 import dualvis_pvtest as t
+
+# Runs inside the paraview GUI (its Python shell), on the GUI's own views.
+PROBE = r'''
+import json, sys, traceback
+sys.path.insert(0, %(tests)r)
+result = {"failures": [], "figures": {}}
+try:
+    from paraview import simple
+    from dualvisibility import pv
+    import dualvis_pvtest as t
+    pv.load_plugin()
+    simple.LoadState(%(state)r)
+    views = simple.GetViews()
+    render = [v for v in views if v.GetXMLName() == "RenderView"]
+    charts = [v for v in views if v.GetXMLName() == "XYChartView"]
+    if len(render) != 1 or len(charts) != 2:
+        raise RuntimeError("%%d render views and %%d charts in the GUI" %% (len(render), len(charts)))
+    render = render[0]
+    display = [r for r in render.Representations
+               if getattr(r, "Representation", "") == "Dual Visibility Volume"][0]
+    source = pv.histogram_source(display, render)
+    for chart in charts:
+        if not any(getattr(r, "Input", None) == source for r in chart.Representations):
+            result["failures"].append("chart %%s does not show the display's histograms"
+                                      %% chart.ChartTitle)
+    pet_chart = [c for c in charts if c.ChartTitle.startswith("PET")][0]
+
+    def look(name):
+        simple.Render(render)
+        columns = pv.table_columns(pv.fetch_table(source))
+        simple.Render(pet_chart)
+        path = "%(output)s/gui_pet_chart_%%s.png" %% name
+        simple.SaveScreenshot(path, pet_chart, ImageResolution=[400, 300])
+        return sum(columns.get("PET visibility", [0])), path
+
+    before, before_image = look("before")
+    pv.set_pet_ramp(display, threshold=6.0, peak=12.0)
+    after, after_image = look("after")
+    change = t.image_difference(before_image, after_image)
+    result["figures"] = {"PET visibility before": before, "after": after,
+                         "PET chart image change": change}
+    if not before > 0:
+        result["failures"].append("the chart's table has no PET visibility")
+    if not after < before:
+        result["failures"].append("a higher PET threshold did not lower the PET visibility "
+                                  "(%%g then %%g)" %% (before, after))
+    if not change > 0:
+        result["failures"].append("the drawn PET chart did not change with the PET threshold")
+except Exception:
+    result["failures"].append(traceback.format_exc())
+with open(%(result)r, "w") as f:
+    json.dump(result, f)
+'''
 
 pv.load_plugin()
 phantom = simple.PETCTPhantom()
@@ -52,20 +108,21 @@ with open(os.path.join(config, "ParaView", "ParaView-UserSettings.json"), "w") a
 with open(os.path.join(config, "ParaView", "ParaView5.11.0.ini"), "w") as f:
     f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
 env["XDG_CONFIG_HOME"] = config
-gui = subprocess.Popen([shutil.which("paraview") or "paraview", "--state=" + state], env=env,
+result_path = os.path.join(t.OUTPUT, "gui_probe.json")
+if os.path.exists(result_path):
+    os.remove(result_path)
+probe = os.path.join(t.OUTPUT, "gui_probe.py")
+with open(probe, "w") as f:
+    f.write(PROBE % {"state": state, "result": result_path, "output": t.OUTPUT,
+                     "tests": os.path.dirname(os.path.abspath(__file__))})
+gui = subprocess.Popen([shutil.which("paraview") or "paraview", "--script=" + probe], env=env,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 try:
-    # Wait for ParaView's main window, then for the state's views to draw.
-    deadline = time.time() + 90
-    up = False
-    while time.time() < deadline and gui.poll() is None:
-        tree = subprocess.run(["xwininfo", "-root", "-tree"], capture_output=True, text=True).stdout
-        if "ParaView" in tree:
-            up = True
-            break
+    # The probe writes its result when it is done inside the GUI.
+    deadline = time.time() + 180
+    while time.time() < deadline and gui.poll() is None and not os.path.exists(result_path):
         time.sleep(1)
-    t.check(up, "the ParaView window did not appear")
-    time.sleep(25)
+    time.sleep(2)
     subprocess.run(["import", "-window", "root", shot], check=False, timeout=60)
 finally:
     gui.terminate()
@@ -75,6 +132,13 @@ finally:
         gui.kill()
         out, _ = gui.communicate()
 print((out or "")[-1500:])
+
+if t.check(os.path.exists(result_path), "the probe inside the GUI gave no result"):
+    with open(result_path) as f:
+        result = json.load(f)
+    print("inside the GUI: %s" % result["figures"])
+    for failure in result["failures"]:
+        t.check(False, "inside the GUI: " + failure)
 
 if t.check(os.path.exists(shot), "no screenshot"):
     from vtkmodules.vtkIOImage import vtkPNGReader

@@ -108,10 +108,13 @@ def apply_preset(lut, pwf, modality):
     return unit
 
 
-def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True):
+def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True,
+              colour_bars=True):
     """Shows `ct` (a source or an output port) with the Dual Visibility Volume representation,
     with `pet` as its second volume (None: the CT alone); returns the display. With presets,
-    both transfer functions start from vtkPETCTTransferFunctionPresets."""
+    both transfer functions start from vtkPETCTTransferFunctionPresets; with colour_bars, both
+    colour bars are shown ("CT (HU)" lower left, "PET (SUV)" lower right). The camera is reset
+    to the data here, not at the first Render(), so a camera set in between is kept."""
     view = view or simple.GetActiveViewOrCreate("RenderView")
     ct_port, pet_port = ct, pet  # a source is its output port 0; OutputPort(s, n) another
     ct_port.UpdatePipeline()
@@ -130,14 +133,41 @@ def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True):
     ct_pwf = simple.GetOpacityTransferFunction(ct_array)
     if presets:
         display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT")
+    if colour_bars:
+        _show_colour_bar(ct_lut, view, "CT", _units(ct_array, "HU"))
     if pet_port is not None:
-        set_pet(display, pet_port, pet_array, presets)
+        set_pet(display, pet_port, pet_array, presets, view, colour_bar=colour_bars)
+    # Frame the data now, and keep paraview.simple from resetting the camera on the first
+    # Render(): a camera set between show_pair() and that render would be silently replaced.
+    simple.ResetCamera(view)
+    simple._DisableFirstRenderCameraReset()
     return display
 
 
-def set_pet(display, pet, pet_array=None, presets=True):
+def _units(array, default):
+    """The unit a colour bar shows: the array name where it says one (HU, SUV), else default."""
+    return array if array in ("HU", "SUV", "SUVbw", "SUVlbm", "SUVbsa", "Bq/ml") else default
+
+
+def _show_colour_bar(lut, view, modality, units):
+    """The colour bar of a modality, shown and titled like "PET (SUV)" (ParaView's default
+    title is the array name and "Component")."""
+    bar = simple.GetScalarBar(lut, view)
+    bar.Title = modality
+    bar.ComponentTitle = "(%s)" % units
+    # Both default to the lower right corner, one over the other.
+    bar.WindowLocation = "Lower Left Corner" if modality == "CT" else "Lower Right Corner"
+    bar.RangeLabelFormat = "%.4g"
+    bar.Visibility = 1
+    return bar
+
+
+def set_pet(display, pet, pet_array=None, presets=True, view=None, colour_bar=False):
     """Gives a Dual Visibility Volume display `pet` (a source or an output port) as its second
-    volume, with ParaView's colour map and opacity function of the PET array."""
+    volume, with ParaView's colour map and opacity function of the PET array; with
+    `colour_bar`, shows the PET's colour bar, titled "PET (SUV)", in the display's view (or
+    `view`). (show_pair shows both bars; ParaView never shows the PET's on its own, since the
+    PET's colour map is not the display's own.)"""
     pet.UpdatePipeline()
     pet_array = pet_array or _array_name(pet, "SUV")
     display.PETInput = pet
@@ -148,6 +178,9 @@ def set_pet(display, pet, pet_array=None, presets=True):
     display.PETScalarOpacityFunction = pet_pwf
     if presets:
         display.PETScalarOpacityUnitDistance = apply_preset(pet_lut, pet_pwf, "PET")
+    view = view or view_of(display)
+    if colour_bar and view is not None:
+        _show_colour_bar(pet_lut, view, "PET", _units(pet_array, "SUV"))
 
 
 def _ct_bounds(display):
@@ -222,11 +255,13 @@ def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET"
     in `view` (default: its own view). Returns the chart views (placed in `layout` when
     given)."""
     source = histogram_source(display, view)
+    cells = (_chart_cells(layout, view or view_of(display), len(modalities))
+             if layout is not None else [])
     charts = []
-    for modality, units in modalities:
+    for index, (modality, units) in enumerate(modalities):
         chart = simple.CreateView("XYChartView")
         if layout is not None:
-            simple.AssignViewToLayout(view=chart, layout=layout)
+            layout.AssignView(cells[index], chart)
         series = simple.Show(source, chart)
         series.UseIndexForXAxis = 0
         series.XArrayName = modality + " value"
@@ -236,6 +271,32 @@ def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET"
         chart.LeftAxisTitle = "visibility fraction"
         charts.append(chart)
     return charts
+
+
+def _empty_cell(layout, location=0):
+    """The first empty leaf cell of a layout (cells 2n + 1 and 2n + 2 split cell n), or -1."""
+    if layout.IsSplitCell(location):
+        for child in (2 * location + 1, 2 * location + 2):
+            found = _empty_cell(layout, child)
+            if found >= 0:
+                return found
+        return -1
+    return location if layout.GetView(location) is None else -1
+
+
+def _chart_cells(layout, render_view, count):
+    """Layout cells for `count` charts stacked in one column: an empty cell where the layout
+    has one (after SplitHorizontal, say), else the right 40 % of the render view's cell."""
+    column = _empty_cell(layout)
+    if column < 0:
+        location = layout.GetViewLocation(render_view) if render_view is not None else -1
+        column = layout.SplitHorizontal(max(location, 0), 0.6) + 1
+    cells = [column]
+    while len(cells) < count:
+        # Split the last cell so that every chart gets the same height.
+        first = layout.SplitVertical(cells[-1], 1.0 / (count - len(cells) + 1))
+        cells[-1:] = [first, first + 1]
+    return cells
 
 
 def fetch_table(source):
@@ -293,12 +354,35 @@ def set_pet_ramp(display, threshold, peak, opacity=1.0):
                   peak, opacity, 0.5, 0.0, max(peak * 4.0, peak + 1.0), opacity, 0.5, 0.0]
 
 
-def set_ct_window(display, level, width, opacity=0.3):
-    """CT opacity: a ramp across the window [level - width/2, level + width/2] (HU)."""
-    pwf = display.ScalarOpacityFunction
+# CT windows for volume rendering, as (level, width, opacity, shape) in HU. A "ramp" keeps
+# everything above the window opaque (bone), a "tent" only the window itself: a soft-tissue
+# ramp would make skin and muscle an opaque shell that hides what lies inside.
+CT_WINDOWS = {
+    "bone": (500.0, 600.0, 0.6, "ramp"),
+    "soft tissue": (40.0, 400.0, 0.03, "tent"),
+    "lung": (-700.0, 600.0, 0.05, "tent"),
+}
+
+
+def set_ct_window(display, level=None, width=None, opacity=0.3, shape="ramp", preset=None):
+    """CT opacity over the window [level - width/2, level + width/2] (HU): a "ramp" from 0 at
+    its low end to `opacity` at its high end and beyond, or a "tent" from 0 at both ends to
+    `opacity` at the level and 0 outside. `preset` takes (level, width, opacity, shape) from
+    CT_WINDOWS ("bone", "soft tissue", "lung")."""
+    if preset is not None:
+        if preset not in CT_WINDOWS:
+            raise ValueError("unknown CT window %r; known: %s" % (preset, ", ".join(CT_WINDOWS)))
+        level, width, opacity, shape = CT_WINDOWS[preset]
+    if level is None or width is None or not width > 0:
+        raise ValueError("a CT window needs a level and a positive width (or a preset)")
     low, high = level - 0.5 * width, level + 0.5 * width
-    pwf.Points = [-3000.0, 0.0, 0.5, 0.0, low, 0.0, 0.5, 0.0,
-                  high, opacity, 0.5, 0.0, 4000.0, opacity, 0.5, 0.0]
+    if shape == "ramp":
+        points = [(-3000.0, 0.0), (low, 0.0), (high, opacity), (4000.0, opacity)]
+    elif shape == "tent":
+        points = [(-3000.0, 0.0), (low, 0.0), (level, opacity), (high, 0.0), (4000.0, 0.0)]
+    else:
+        raise ValueError("shape must be 'ramp' or 'tent', not %r" % (shape,))
+    display.ScalarOpacityFunction.Points = [v for x, y in points for v in (x, y, 0.5, 0.0)]
 
 
 def sweep(display, settings, pet_range=(4.0, 15.0), view=None, csv_path=None, plot_path=None):
@@ -315,9 +399,12 @@ def sweep(display, settings, pet_range=(4.0, 15.0), view=None, csv_path=None, pl
             set_ct_window(display, setting.get("ct_level", 40.0), setting.get("ct_width", 400.0))
         columns = histograms(display, view)
         row = dict(setting)
-        row["pet_visible_fraction_in_range"] = visible_fraction(columns, "PET", *pet_range)
+        share = visible_fraction(columns, "PET", *pet_range)
+        row["pet_visible_fraction_in_range"] = share
         row["ct_total_visibility"] = sum(columns["CT visibility"])
         row["pet_total_visibility"] = sum(columns["PET visibility"])
+        # The absolute figure beside the share: a 100 % share of almost nothing misleads.
+        row["pet_visibility_in_range"] = share * row["pet_total_visibility"]
         rows.append(row)
     names = []
     for row in rows:
@@ -328,23 +415,40 @@ def sweep(display, settings, pet_range=(4.0, 15.0), view=None, csv_path=None, pl
             writer.writeheader()
             writer.writerows(rows)
     if plot_path:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        figure, ax = plt.subplots(figsize=(7, 4))
-        x = list(range(len(rows)))
-        ax.plot(x, [r["pet_visible_fraction_in_range"] for r in rows], "o-", color="darkorange",
-                label="PET visibility share, SUV %g to %g" % tuple(pet_range))
-        ax.set_xlabel("setting")
-        ax.set_xticks(x)
-        ax.set_xticklabels([", ".join("%s=%g" % (k, v) for k, v in s.items()) for s in settings],
-                           rotation=30, ha="right", fontsize=7)
-        ax.set_ylabel("visible fraction")
-        ax2 = ax.twinx()
-        ax2.plot(x, [r["ct_total_visibility"] for r in rows], "s--", color="dimgray",
-                 label="CT total visibility")
-        ax2.set_ylabel("CT total visibility")
-        figure.legend(loc="upper right", fontsize=8)
-        figure.tight_layout()
-        figure.savefig(plot_path, dpi=100)
+        _plot_sweep(rows, settings, pet_range, plot_path)
     return rows
+
+
+_SETTING_LABELS = {"pet_threshold": "PET thr", "pet_peak": "PET peak", "ct_level": "CT L",
+                   "ct_width": "CT W"}
+
+
+def _plot_sweep(rows, settings, pet_range, path):
+    """The sweep as a figure: the PET share in range (left axis) beside the absolute PET and
+    CT visibility (right axis), one short tick label per setting, the legend below the plot."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, share_axis = plt.subplots(figsize=(8, 4.5))
+    x = list(range(len(rows)))
+    lines = share_axis.plot(x, [100.0 * r["pet_visible_fraction_in_range"] for r in rows], "o-",
+                            color="darkorange",
+                            label="PET share of visibility, SUV %g to %g (%%)" % tuple(pet_range))
+    share_axis.set_ylabel("share (%)")
+    share_axis.set_ylim(0, 105)
+    share_axis.set_xticks(x)
+    share_axis.set_xticklabels(
+        ["\n".join("%s %g" % (_SETTING_LABELS.get(k, k), v) for k, v in s.items())
+         for s in settings], fontsize=8)
+    absolute_axis = share_axis.twinx()
+    lines += absolute_axis.plot(x, [r["pet_visibility_in_range"] for r in rows], "^-",
+                                color="firebrick", label="PET visibility, SUV %g to %g"
+                                % tuple(pet_range))
+    lines += absolute_axis.plot(x, [r["ct_total_visibility"] for r in rows], "s--",
+                                color="dimgray", label="CT total visibility")
+    absolute_axis.set_ylabel("visibility (sum over rays)")
+    absolute_axis.set_ylim(bottom=0)
+    share_axis.legend(lines, [line.get_label() for line in lines], loc="upper center",
+                      bbox_to_anchor=(0.5, -0.18), ncol=3, fontsize=8, frameon=False)
+    figure.savefig(path, dpi=100, bbox_inches="tight")
+    plt.close(figure)
