@@ -27,6 +27,17 @@
           reported (each view has its own histograms). Empty: the first display of the input
           that is in a view.</Documentation>
       </ProxyProperty>
+      <StringVectorProperty name="FirstChartTitle" command="GetFirstChartTitle"
+                            information_only="1" number_of_elements="1" default_values="">
+        <Documentation>Title for the first modality's chart ("CT visibility"), with
+          ", approximate (interactive frame)" while the camera moves (level of detail).
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SecondChartTitle" command="GetSecondChartTitle"
+                            information_only="1" number_of_elements="1" default_values="">
+        <Documentation>Title for the second modality's chart ("PET visibility"), as
+          FirstChartTitle.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <LiveSource interval="250" />
         <View type="XYChartView" />

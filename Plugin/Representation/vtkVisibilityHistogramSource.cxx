@@ -2,6 +2,7 @@
 
 #include "dualvisHistogramRegistry.h"
 
+#include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -111,7 +112,36 @@ int vtkVisibilityHistogramSource::RequestData(
     return 1;
   }
   output->ShallowCopy(table);
+  this->UpdateChartTitles(output);
   return 1;
+}
+
+void vtkVisibilityHistogramSource::UpdateChartTitles(vtkTable* table)
+{
+  // A level-of-detail frame (the mapper's field data "Approximate") says so in the title.
+  std::string note;
+  vtkFieldData* fields = table->GetFieldData();
+  auto* approximate = vtkArrayDownCast<vtkDataArray>(fields->GetAbstractArray("Approximate"));
+  if (approximate && approximate->GetNumberOfTuples() > 0 && approximate->GetTuple1(0) != 0.0)
+  {
+    auto* interactive = vtkArrayDownCast<vtkDataArray>(fields->GetAbstractArray("Interactive"));
+    const bool moving =
+      interactive && interactive->GetNumberOfTuples() > 0 && interactive->GetTuple1(0) != 0.0;
+    note = moving ? ", approximate (interactive frame)" : ", approximate (coarse frame)";
+  }
+  // Modality names from the columns "<name> visibility fraction", in table order.
+  const std::string suffix = " visibility fraction";
+  int modality = 0;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns() && modality < 2; ++c)
+  {
+    const std::string column = table->GetColumnName(c) ? table->GetColumnName(c) : "";
+    if (column.size() > suffix.size() &&
+      column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
+    {
+      this->ChartTitles[modality++] =
+        column.substr(0, column.size() - suffix.size()) + " visibility" + note;
+    }
+  }
 }
 
 void vtkVisibilityHistogramSource::PrintSelf(ostream& os, vtkIndent indent)

@@ -26,6 +26,8 @@
 #include "vtkTableAlgorithm.h"
 #include "vtkWeakPointer.h"
 
+#include <string>
+
 class vtkTable;
 
 class DUALVISIBILITYREPRESENTATION_EXPORT vtkVisibilityHistogramSource : public vtkTableAlgorithm
@@ -45,6 +47,15 @@ public:
   /// For ParaView's LiveSource: true (and Modified()) when newer histograms were rendered.
   bool GetNeedsUpdate();
 
+  ///@{
+  /// Chart titles of the first and second modality, from the last output: "CT visibility",
+  /// or "CT visibility, approximate (interactive frame)" for a level-of-detail frame.
+  /// ParaView: the information properties FirstChartTitle and SecondChartTitle, which
+  /// dualvisibility.pv.show_histogram_charts links to the charts' ChartTitle.
+  const char* GetFirstChartTitle() { return this->ChartTitles[0].c_str(); }
+  const char* GetSecondChartTitle() { return this->ChartTitles[1].c_str(); }
+  ///@}
+
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -57,6 +68,8 @@ protected:
   vtkTable* FindTable();
   /// Whether @a table (found now) is another one than the output was made from.
   bool PickedOther(vtkTable* table);
+  /// The chart titles of the table just output (names and level of detail).
+  void UpdateChartTitles(vtkTable* table);
 
   vtkWeakPointer<vtkObject> View;
   bool ViewSet = false; // a view was named (it may be gone since)
@@ -64,6 +77,7 @@ protected:
   bool ConsumedNoTable = true; // the output was made without a table
   vtkTimeStamp PickTime;       // when FindTable() last found another table than the output's
   vtkMTimeType ConsumedTableTime = 0;
+  std::string ChartTitles[2] = { "CT visibility", "PET visibility" };
 
 private:
   vtkVisibilityHistogramSource(const vtkVisibilityHistogramSource&) = delete;

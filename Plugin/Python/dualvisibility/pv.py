@@ -267,10 +267,24 @@ def show_histogram_charts(display, layout=None, modalities=(("CT", "HU"), ("PET"
         series.XArrayName = modality + " value"
         series.SeriesVisibility = [modality + " visibility fraction"]
         chart.ChartTitle = "%s visibility" % modality
+        if index < 2:
+            _link_chart_title(source, chart, ("FirstChartTitle", "SecondChartTitle")[index])
         chart.BottomAxisTitle = "%s (%s)" % (modality, units)
         chart.LeftAxisTitle = "visibility fraction"
         charts.append(chart)
     return charts
+
+
+def _link_chart_title(source, chart, title_property):
+    """Links the source's chart title (an information property: "PET visibility", with
+    ", approximate (interactive frame)" during level-of-detail frames) to the chart's
+    ChartTitle, so that the title follows every update of the source, in the GUI too; the
+    link is registered, so state files keep it."""
+    link = servermanager.vtkSMPropertyLink()
+    link.AddLinkedProperty(source.SMProxy, title_property, 1)  # input
+    link.AddLinkedProperty(chart.SMProxy, "ChartTitle", 2)     # output
+    name = "DualVisibility %s %s" % (title_property, chart.GetGlobalIDAsString())
+    servermanager.ProxyManager().SMProxyManager.RegisterLink(name, link)
 
 
 def _empty_cell(layout, location=0):
@@ -303,6 +317,9 @@ def fetch_table(source):
     """The source's current histogram vtkTable, fetched to this process, without rendering."""
     source.MarkModified(source)
     source.UpdatePipeline()
+    # Refreshes the information properties (the chart titles), and through their links the
+    # titles of the charts of show_histogram_charts.
+    source.UpdatePipelineInformation()
     return servermanager.Fetch(source)
 
 
