@@ -69,6 +69,30 @@ def load_plugin(ns=None):
     return path
 
 
+def _field_string(data, name):
+    array = data.GetFieldData().GetAbstractArray(name) if data else None
+    return array.GetValue(0) if array is not None and array.GetNumberOfValues() else ""
+
+
+def open_dicom(folder, name=None):
+    """A "PET-CT DICOM Folder Reader" of `folder`, updated and named by what it read, e.g.
+    "PET: WB MAC" or "CT: CT 3.27mm" (Modality and SeriesDescription; paraview.simple would
+    call two of them PETCTDICOMFolderReader1 and 2). `name` overrides the name."""
+    reader = simple.PETCTDICOMFolderReader(FileName=folder)
+    reader.UpdatePipeline()
+    if name is None:
+        connection = servermanager.ActiveConnection
+        data = (reader.GetClientSideObject().GetOutputDataObject(0)
+                if connection is None or not connection.IsRemote()
+                else servermanager.Fetch(reader))
+        modality = _field_string(data, "Modality")
+        modality = "PET" if modality == "PT" else modality or "DICOM"
+        description = _field_string(data, "SeriesDescription").strip()
+        name = "%s: %s" % (modality, description) if description else modality
+    simple.RenameSource(name, reader)
+    return reader
+
+
 def _array_name(port, fallback):
     info = port.GetDataInformation().GetPointDataInformation()
     for i in range(info.GetNumberOfArrays()):
