@@ -141,6 +141,13 @@
                             number_of_elements="3" />
       <DoubleVectorProperty command="SetROIScale" default_values="1 1 1" name="ROIScale"
                             number_of_elements="3" />
+      <IntVectorProperty command="SetShowROIOutline" default_values="0" name="ShowROIOutline"
+                         label="Show ROI Outline" number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Draws the ROI box's edges into the view while the ROI is used, so that
+          screenshots (SaveScreenshot) show what was counted; the interactive box widget is
+          not part of a screenshot.</Documentation>
+      </IntVectorProperty>
       <InputProperty is_internal="1" name="ROIDummyInput" />
       <InputProperty is_internal="1" name="ClipPlane1DummyInput" />
       <InputProperty is_internal="1" name="ClipPlane2DummyInput" />
@@ -201,6 +208,7 @@
             <Property name="SampleDistance" />
             <Property name="NumberOfBins" />
             <Property name="UseROI" />
+            <Property name="ShowROIOutline" />
             <Property name="UseClipPlane1" />
             <Property name="UseClipPlane2" />
             <Hints>

@@ -24,6 +24,7 @@
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
@@ -110,6 +111,13 @@ vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
   this->OutlineMapper->SetInputConnection(this->Outline->GetOutputPort());
   this->OutlineActor->SetMapper(this->OutlineMapper);
   this->OutlineActor->SetVisibility(false);
+  this->ROIOutlineMapper->SetInputConnection(this->ROIOutline->GetOutputPort());
+  this->ROIOutlineActor->SetMapper(this->ROIOutlineMapper);
+  this->ROIOutlineActor->GetProperty()->SetColor(1.0, 0.85, 0.0);
+  this->ROIOutlineActor->GetProperty()->SetLineWidth(2.0);
+  this->ROIOutlineActor->GetProperty()->LightingOff();
+  this->ROIOutlineActor->PickableOff();
+  this->ROIOutlineActor->SetVisibility(false);
 
   for (vtkPlane* plane : { this->ClipPlanes[0].Get(), this->ClipPlanes[1].Get() })
   {
@@ -280,6 +288,7 @@ void vtkDualVisibilityVolumeRepresentation::SetVisibility(bool visible)
     this->CTVolume->SetVisibility(false);
     this->Both->SetVisibility(false);
     this->OutlineActor->SetVisibility(false);
+    this->ROIOutlineActor->SetVisibility(false);
     // The view may not render again soon: the last table must not stay valid meanwhile.
     this->PublishInvalid(HiddenReason, this->RenderView);
   }
@@ -385,6 +394,8 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
   this->CTVolume->SetVisibility(this->GetVisibility() && haveCT && !havePET);
   this->Both->SetVisibility(this->GetVisibility() && havePET);
   this->OutlineActor->SetVisibility(this->GetVisibility() && !haveCT);
+  this->ROIOutlineActor->SetVisibility(
+    this->GetVisibility() && haveCT && this->UseROI && this->ShowROIOutline);
   if (!haveCT)
   {
     return;
@@ -421,6 +432,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     const double empty[6] = { 1.0, 0.0, 1.0, 0.0, 1.0, 0.0 };
     this->Mapper->SetROIBounds(empty);
     this->Mapper->SetROIMatrix(nullptr);
+    this->ROIOutlineActor->SetVisibility(false);
   }
   else
   {
@@ -434,6 +446,9 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     vtkNew<vtkMatrix4x4> matrix;
     matrix->DeepCopy(boxToWorld->GetMatrix());
     this->Mapper->SetROIMatrix(matrix);
+    // The outline is the same box: the CT's bounds placed by the same matrix.
+    this->ROIOutline->SetBounds(this->DataBounds);
+    this->ROIOutlineActor->SetUserMatrix(matrix);
   }
 
   this->Mapper->RemoveAllClippingPlanes();
@@ -547,6 +562,9 @@ bool vtkDualVisibilityVolumeRepresentation::AddToView(vtkView* view)
   renderer->AddVolume(this->CTVolume);
   renderer->AddVolume(this->Both);
   renderer->AddActor(this->OutlineActor);
+  // On top, in the renderer without depth compositing: opaque lines among the volumes would
+  // stop the rays under them, and the histograms would count less there.
+  renderView->GetNonCompositedRenderer()->AddActor(this->ROIOutlineActor);
   this->RenderView = renderView;
   this->ObserveRenderer(renderer);
   return this->Superclass::AddToView(view);
@@ -563,6 +581,7 @@ bool vtkDualVisibilityVolumeRepresentation::RemoveFromView(vtkView* view)
   renderer->RemoveVolume(this->CTVolume);
   renderer->RemoveVolume(this->Both);
   renderer->RemoveActor(this->OutlineActor);
+  renderView->GetNonCompositedRenderer()->RemoveActor(this->ROIOutlineActor);
   this->ObserveRenderer(nullptr);
   this->RenderView = nullptr;
   this->PublishInvalid("the display is not in a render view", nullptr);

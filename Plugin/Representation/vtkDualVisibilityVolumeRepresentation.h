@@ -108,6 +108,9 @@ public:
   vtkGetVector3Macro(ROIRotation, double);
   vtkSetVector3Macro(ROIScale, double);
   vtkGetVector3Macro(ROIScale, double);
+  /// Draw the ROI box's edges while UseROI is on (screenshots then show what was counted).
+  vtkSetMacro(ShowROIOutline, bool);
+  vtkGetMacro(ShowROIOutline, bool);
   ///@}
 
   ///@{
@@ -160,6 +163,9 @@ protected:
   vtkNew<vtkOutlineSource> Outline;
   vtkNew<vtkPolyDataMapper> OutlineMapper;
   vtkNew<vtkActor> OutlineActor; // where no data is here (a client of a remote server)
+  vtkNew<vtkOutlineSource> ROIOutline;
+  vtkNew<vtkPolyDataMapper> ROIOutlineMapper;
+  vtkNew<vtkActor> ROIOutlineActor; // the ROI box's edges (ShowROIOutline)
   vtkNew<vtkPlane> ClipPlanes[2];
   bool UseClipPlanes[2] = { false, false };
 
@@ -183,6 +189,7 @@ protected:
   double ROIPosition[3] = { 0, 0, 0 };
   double ROIRotation[3] = { 0, 0, 0 };
   double ROIScale[3] = { 1, 1, 1 };
+  bool ShowROIOutline = false;
 
 private:
   vtkDualVisibilityVolumeRepresentation(const vtkDualVisibilityVolumeRepresentation&) = delete;
