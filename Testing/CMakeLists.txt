@@ -56,18 +56,21 @@ add_subdirectory(Benchmarks)
 # GPU tests: real OpenGL under Xvfb (ctest is run inside xvfb-run).
 add_executable(DualVisibilityRenderingTests
   Cxx/dualvisGPUScene.cxx
+  Cxx/dualvisSkippingCheck.cxx
   Cxx/TestDualVisibilityVolumeMapper.cxx
   Cxx/TestDualVisibilityMapperHardening.cxx
   Cxx/TestEmptySpaceSkipping.cxx
+  Cxx/TestEmptySpaceSkippingRealData.cxx
   Cxx/TestLevelOfDetail.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
-  DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering
+  DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering DualVisibility::IO
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::FiltersSources GTest::gtest_main)
 target_compile_options(DualVisibilityRenderingTests PRIVATE ${DUALVISIBILITY_WARNINGS})
 target_compile_definitions(DualVisibilityRenderingTests PRIVATE
   "DUALVISIBILITY_BASELINE_DIR=\"${PROJECT_SOURCE_DIR}/Rendering/Testing/Data/Baseline\""
-  "DUALVISIBILITY_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\"")
+  "DUALVISIBILITY_TEST_OUTPUT_DIR=\"${CMAKE_BINARY_DIR}/Testing/Temporary\""
+  "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 vtk_module_autoinit(TARGETS DualVisibilityRenderingTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 gtest_discover_tests(DualVisibilityRenderingTests

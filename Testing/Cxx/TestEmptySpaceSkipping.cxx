@@ -6,6 +6,7 @@
 // nothing, and every sample taken sits where it would without skipping), and the skipping
 // does engage (the mapper counts the steps it skipped). Each test states the case it covers.
 #include "dualvisGPUScene.h"
+#include "dualvisSkippingCheck.h"
 #include "dualvisTestScenes.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
@@ -20,92 +21,16 @@
 #include <vtkPlane.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkTable.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeCollection.h>
 #include <vtkVolumeProperty.h>
 
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <iostream>
-#include <string>
-#include <vector>
-
 using namespace dualvis::test;
 
 namespace
 {
-
-// What one render produced: the window's RGBA bytes and every cell of the histogram table.
-struct Frame
-{
-  std::vector<unsigned char> Pixels;
-  std::vector<double> Table;
-  double Totals[2] = { 0, 0 };
-  vtkTypeUInt64 Skipped = 0, EmptyRays = 0;
-  std::string OffReason;
-};
-
-Frame RenderFrame(GPUScene& scene, bool skipping)
-{
-  scene.Mapper->SetEmptySpaceSkipping(skipping);
-  scene.Render();
-  Frame frame;
-  int* size = scene.Window->GetSize();
-  vtkNew<vtkUnsignedCharArray> rgba;
-  scene.Window->GetRGBACharPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rgba);
-  frame.Pixels.assign(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
-  vtkTable* table = scene.Mapper->GetHistogramTable();
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-  {
-    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
-    {
-      frame.Table.push_back(table->GetValue(r, c).ToDouble());
-    }
-  }
-  frame.Totals[0] = scene.Mapper->GetTotalVisibility(0);
-  frame.Totals[1] = scene.Mapper->GetTotalVisibility(1);
-  frame.Skipped = scene.Mapper->GetLastSkippedSteps();
-  frame.EmptyRays = scene.Mapper->GetLastEmptyRays();
-  frame.OffReason = scene.Mapper->GetEmptySpaceSkippingOffReason();
-  return frame;
-}
-
-// Renders with skipping off, then on, then off again, and expects all three bit-identical;
-// returns the frame with skipping on.
-Frame ExpectBitIdentical(GPUScene& scene, const std::string& what, bool mustSkip = true)
-{
-  const Frame off = RenderFrame(scene, false);
-  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << what << ": " << scene.Mapper->GetInvalidReason();
-  const Frame on = RenderFrame(scene, true);
-  EXPECT_TRUE(scene.Mapper->GetHistogramsValid()) << what << ": " << scene.Mapper->GetInvalidReason();
-  const Frame offAgain = RenderFrame(scene, false);
-  std::cout << what << ": totals " << on.Totals[0] << " / " << on.Totals[1] << ", skipped steps "
-            << on.Skipped << ", empty rays " << on.EmptyRays
-            << (on.OffReason.empty() ? "" : ", off: " + on.OffReason) << "\n";
-  EXPECT_GT(off.Totals[0] + off.Totals[1], 0.0) << what << ": the scene must show something";
-  EXPECT_TRUE(off.Pixels == offAgain.Pixels && off.Table == offAgain.Table)
-    << what << ": skipping off is not deterministic, the comparison means nothing";
-  std::size_t differentPixels = 0;
-  for (std::size_t i = 0; i < on.Pixels.size() && i < off.Pixels.size(); ++i)
-  {
-    differentPixels += on.Pixels[i] != off.Pixels[i] ? 1 : 0;
-  }
-  EXPECT_EQ(on.Pixels.size(), off.Pixels.size()) << what;
-  EXPECT_EQ(differentPixels, 0u) << what << ": image bytes differ with skipping on";
-  EXPECT_TRUE(on.Table == off.Table) << what << ": histogram table differs with skipping on";
-  EXPECT_EQ(on.Totals[0], off.Totals[0]) << what;
-  EXPECT_EQ(on.Totals[1], off.Totals[1]) << what;
-  if (mustSkip)
-  {
-    EXPECT_TRUE(on.OffReason.empty()) << what << ": " << on.OffReason;
-    EXPECT_GT(on.Skipped + on.EmptyRays, 0u) << what << ": skipping did not engage";
-  }
-  EXPECT_EQ(off.Skipped + off.EmptyRays, 0u) << what << ": skipping off skipped";
-  return on;
-}
 
 // The phantom pair on different grids (CT 8 mm, PET 16 mm).
 struct Phantom
