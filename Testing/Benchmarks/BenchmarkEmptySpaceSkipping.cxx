@@ -6,17 +6,28 @@
 //   (c) vtkDualVisibilityVolumeMapper, both histograms and a ROI cuboid, skipping off
 //   (d) the same, skipping on
 // and the ratios (d)/(a), (d)/(c), (c)/(a) of the same run. Scenes: the PET-CT phantom pair
-// (n^3, two grids) at 512 x 512 under the presets; STS_001 (../shared/data, read with our DICOM
-// reader: CT thigh crop in HU, whole-body PET in SUV, each on its own grid) at 600 x 800 where
-// present. Also: the block tables' memory and build time, the occupancy update per TF edit, the
-// share of steps skipped, and whether (c) and (d) gave the same totals.
+// (n^3, two grids) at 512 x 512 under the presets; the real abdominal CT (../shared/data, NIfTI
+// read into the patient frame, 3 mm) with a synthetic PET on its own shifted 4 mm grid at
+// 512 x 512; STS_001 (../shared/data, read with our DICOM reader: CT thigh crop in HU,
+// whole-body PET in SUV, each on its own grid) at 600 x 800 where present. Also: the block
+// tables' memory and build time, the occupancy update per TF edit, the share of steps skipped,
+// and whether (c) and (d) gave the same totals. Scaling (on request): the phantom n^3 at
+// 512 x 512 for each n of --volume-sizes, and the phantom 256^3 at v x v for each v of
+// --viewports, with a table of the medians and ratios at the end.
 //
 //   BenchmarkEmptySpaceSkipping [frames=5] [phantom-size=256] [sts-sample-distance=1.0]
+//     [--scenes=phantom,abdomen,sts] [--volume-sizes=128,256,512] [--viewports=256,512,1024]
+//     [--scaling-frames=3] [--abdomen-sample-distance=1.5]
+// --scenes= (empty) runs no scene; the scaling runs only where their option is given. Phantom
+// sample distance: half the CT voxel (so it shrinks as n grows, as a user would set it).
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 #include "vtkPETCTTransferFunctionPresets.h"
 #ifdef DUALVISIBILITY_HAVE_IO
 #include "vtkPETCTDICOMReader.h"
+#include "vtkPatientFrameImageReader.h"
+
+#include "../Cxx/dualvisSyntheticPET.h"
 #endif
 
 #include <vtkAlgorithm.h>
@@ -36,8 +47,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -56,7 +70,15 @@ struct Config
   vtkNew<vtkVolume> CT, PET;
 };
 
-void Run(const char* scene, vtkAlgorithm* ct, vtkAlgorithm* pet, int width, int height,
+// One scene's figures (medians in seconds).
+struct Result
+{
+  double A = 0, C = 0, D = 0;
+  double SkippedPercent = 0, TableMB = 0, TableSeconds = 0, OccupancySeconds = 0;
+  bool Same = true;
+};
+
+Result Run(const char* scene, vtkImageData* ct, vtkImageData* pet, int width, int height,
   float sampleDistance, int frames, const double roi[6])
 {
   vtkNew<vtkVolumeProperty> ctProperty, petProperty;
@@ -85,8 +107,8 @@ void Run(const char* scene, vtkAlgorithm* ct, vtkAlgorithm* pet, int width, int 
       ours->SetEmptySpaceSkipping(c == 2);
       config.Mapper = ours;
     }
-    config.Mapper->SetInputConnection(0, ct->GetOutputPort(0));
-    config.Mapper->SetInputConnection(1, pet->GetOutputPort(pet == ct ? 1 : 0));
+    config.Mapper->SetInputDataObject(0, ct);
+    config.Mapper->SetInputDataObject(1, pet);
     config.Mapper->SetAutoAdjustSampleDistances(0);
     config.Mapper->SetSampleDistance(sampleDistance);
     config.CT->SetProperty(ctProperty);
@@ -104,7 +126,8 @@ void Run(const char* scene, vtkAlgorithm* ct, vtkAlgorithm* pet, int width, int 
   std::copy_n(configs[0].Volumes->GetBounds(), 6, bounds);
   const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
     0.5 * (bounds[4] + bounds[5]) };
-  const double size = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(centre);
   camera->SetPosition(centre[0], centre[1] - 2.2 * size, centre[2]);
@@ -168,37 +191,158 @@ void Run(const char* scene, vtkAlgorithm* ct, vtkAlgorithm* pet, int width, int 
     window->Render();
     updates.push_back(on->GetLastOccupancySeconds());
   }
+  Result result;
+  result.A = a;
+  result.C = c;
+  result.D = d;
+  result.SkippedPercent = 100.0 * skipped / std::max(1.0, skipped + taken);
+  result.TableMB = on->GetBlockTableBytes() / 1048576.0;
+  result.TableSeconds = on->GetLastBlockTableSeconds();
+  result.OccupancySeconds = Median(updates);
+  result.Same = same;
   std::printf("  block tables %.2f MB, built in %.3f s; occupancy update per TF edit %.4f s "
               "(median of 3)\n",
-    on->GetBlockTableBytes() / 1048576.0, on->GetLastBlockTableSeconds(), Median(updates));
+    result.TableMB, result.TableSeconds, result.OccupancySeconds);
+  std::fflush(stdout);
+  return result;
+}
+
+// The phantom pair: CT n^3 fitted to the body, PET (n/2)^3; the trunk as ROI.
+Result RunPhantom(int n, int width, int height, int frames, float sampleDistance = 0)
+{
+  vtkNew<vtkPETCTPhantomSource> phantom;
+  phantom->SetCTDimensions(n, n, n);
+  phantom->SetPETDimensions(n / 2, n / 2, n / 2);
+  phantom->FitSpacingToBody();
+  const auto start = std::chrono::steady_clock::now();
+  phantom->Update();
+  const double build =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double* s = phantom->GetCTSpacing();
+  if (sampleDistance <= 0)
+  {
+    sampleDistance = static_cast<float>(0.5 * (s[0] + s[1] + s[2]) / 3.0);
+  }
+  const double roi[6] = { -160, 160, -130, 130, 300, 650 }; // the trunk
+  const std::string name = "phantom " + std::to_string(n) + "^3 CT, " + std::to_string(n / 2) +
+    "^3 PET (made in " + std::to_string(build).substr(0, 4) + " s)";
+  return Run(name.c_str(), vtkImageData::SafeDownCast(phantom->GetOutputDataObject(0)),
+    vtkImageData::SafeDownCast(phantom->GetOutputDataObject(1)), width, height, sampleDistance,
+    frames, roi);
+}
+
+std::vector<int> IntList(const std::string& text)
+{
+  std::vector<int> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    if (!item.empty())
+    {
+      values.push_back(std::atoi(item.c_str()));
+    }
+  }
+  return values;
+}
+
+void PrintScalingRow(const char* label, const Result& r)
+{
+  std::printf("  %-12s (a) %7.3f  (c) %7.3f  (d) %7.3f   (d)/(a) %.3f  (d)/(c) %.3f  (c)/(a) %.3f"
+              "   skipped %4.1f %%  tables %.2f MB in %.3f s  occupancy %.4f s  same %s\n",
+    label, r.A, r.C, r.D, r.D / r.A, r.D / r.C, r.C / r.A, r.SkippedPercent, r.TableMB,
+    r.TableSeconds, r.OccupancySeconds, r.Same ? "yes" : "NO");
 }
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  const int n = argc > 2 ? std::max(16, std::atoi(argv[2])) : 256;
-  const float stsDistance = argc > 3 ? static_cast<float>(std::atof(argv[3])) : 1.0f;
-
+  std::vector<std::string> positional;
+  std::string scenes = "phantom,abdomen,sts";
+  std::vector<int> volumeSizes, viewports;
+  int scalingFrames = 3;
+  float abdomenDistance = 1.5f;
+  for (int i = 1; i < argc; ++i)
   {
-    vtkNew<vtkPETCTPhantomSource> phantom;
-    phantom->SetCTDimensions(n, n, n);
-    phantom->SetPETDimensions(n / 2, n / 2, n / 2);
-    phantom->FitSpacingToBody();
-    phantom->Update();
-    const double* s = phantom->GetCTSpacing();
-    const float sampleDistance = static_cast<float>(0.5 * (s[0] + s[1] + s[2]) / 3.0);
-    const double roi[6] = { -160, 160, -130, 130, 300, 650 }; // the trunk
-    const std::string name = "phantom " + std::to_string(n) + "^3 CT, " + std::to_string(n / 2) +
-      "^3 PET";
-    Run(name.c_str(), phantom, phantom, 512, 512, sampleDistance, frames, roi);
+    const std::string arg = argv[i];
+    auto value = [&arg](const char* option) -> const char*
+    {
+      const std::size_t n = std::strlen(option);
+      return arg.compare(0, n, option) == 0 ? arg.c_str() + n : nullptr;
+    };
+    if (const char* v = value("--scenes="))
+    {
+      scenes = v;
+    }
+    else if (const char* v2 = value("--volume-sizes="))
+    {
+      volumeSizes = IntList(v2);
+    }
+    else if (const char* v3 = value("--viewports="))
+    {
+      viewports = IntList(v3);
+    }
+    else if (const char* v4 = value("--scaling-frames="))
+    {
+      scalingFrames = std::max(1, std::atoi(v4));
+    }
+    else if (const char* v5 = value("--abdomen-sample-distance="))
+    {
+      abdomenDistance = static_cast<float>(std::atof(v5));
+    }
+    else if (arg.compare(0, 2, "--") == 0)
+    {
+      std::fprintf(
+        stderr, "unknown option %s (see the comment at the top of the source)\n", argv[i]);
+      return 2;
+    }
+    else
+    {
+      positional.push_back(arg);
+    }
+  }
+  const int frames = positional.size() > 0 ? std::max(1, std::atoi(positional[0].c_str())) : 5;
+  const int n = positional.size() > 1 ? std::max(16, std::atoi(positional[1].c_str())) : 256;
+  const float stsDistance =
+    positional.size() > 2 ? static_cast<float>(std::atof(positional[2].c_str())) : 1.0f;
+  const auto wants = [&scenes](const char* scene)
+  { return ("," + scenes + ",").find("," + std::string(scene) + ",") != std::string::npos; };
+
+  if (wants("phantom"))
+  {
+    RunPhantom(n, 512, 512, frames);
   }
 
 #ifdef DUALVISIBILITY_HAVE_IO
   namespace fs = std::filesystem;
+  const fs::path abdomen = fs::path(DUALVISIBILITY_DATA_DIR) / "CT_abdomen" / "example_ct.nii.gz";
+  if (wants("abdomen") && fs::exists(abdomen))
+  {
+    vtkNew<vtkPatientFrameImageReader> reader;
+    reader->SetFileName(abdomen.string().c_str());
+    reader->Update();
+    vtkImageData* ct = reader->GetOutput();
+    auto pet = dualvis::test::MakeSyntheticPET(ct, 4.0);
+    double b[6], roi[6];
+    ct->GetBounds(b);
+    for (int axis = 0; axis < 3; ++axis) // the middle of the abdomen, as in the tests
+    {
+      const double l = b[2 * axis + 1] - b[2 * axis];
+      roi[2 * axis] = b[2 * axis] + 0.25 * l;
+      roi[2 * axis + 1] = b[2 * axis] + 0.72 * l;
+    }
+    Run("abdominal CT 122 x 101 x 112 at 3 mm, synthetic PET 4 mm", ct, pet, 512, 512,
+      abdomenDistance, frames, roi);
+  }
+  else if (wants("abdomen"))
+  {
+    std::printf("abdominal CT not found at %s: skipped\n", abdomen.string().c_str());
+  }
+
   const fs::path study = fs::path(DUALVISIBILITY_DATA_DIR) / "STS_001";
-  if (fs::is_directory(study / "CT_thigh") && fs::is_directory(study / "PET_wholebody"))
+  if (wants("sts") && fs::is_directory(study / "CT_thigh") &&
+    fs::is_directory(study / "PET_wholebody"))
   {
     vtkNew<vtkPETCTDICOMReader> ct, pet;
     ct->SetDirectoryName((study / "CT_thigh").string().c_str());
@@ -206,15 +350,44 @@ int main(int argc, char* argv[])
     ct->Update();
     pet->Update();
     double b[6];
-    vtkImageData::SafeDownCast(ct->GetOutputDataObject(0))->GetBounds(b);
-    Run("STS_001 (CT thigh, whole-body PET)", ct, pet, 600, 800, stsDistance, frames, b);
+    ct->GetOutput()->GetBounds(b);
+    Run("STS_001 (CT thigh, whole-body PET)", ct->GetOutput(), pet->GetOutput(), 600, 800,
+      stsDistance, frames, b);
   }
-  else
+  else if (wants("sts"))
   {
     std::printf("STS_001 not found under %s: skipped\n", DUALVISIBILITY_DATA_DIR);
   }
 #else
-  std::printf("STS_001: DualVisibility::IO not built: skipped\n");
+  std::printf("abdominal CT and STS_001: DualVisibility::IO not built: skipped\n");
 #endif
+
+  std::vector<std::pair<int, Result>> bySize, byViewport;
+  for (int size : volumeSizes)
+  {
+    bySize.emplace_back(size, RunPhantom(size, 512, 512, scalingFrames));
+  }
+  for (int viewport : viewports)
+  {
+    byViewport.emplace_back(viewport, RunPhantom(256, viewport, viewport, scalingFrames));
+  }
+  if (!bySize.empty())
+  {
+    std::printf("\nvolume size (phantom CT n^3, PET (n/2)^3, 512 x 512, sample distance half the "
+                "CT voxel; medians of %d frames, s):\n",
+      scalingFrames);
+    for (const auto& row : bySize)
+    {
+      PrintScalingRow((std::to_string(row.first) + "^3").c_str(), row.second);
+    }
+  }
+  if (!byViewport.empty())
+  {
+    std::printf("\nviewport (phantom 256^3 / 128^3; medians of %d frames, s):\n", scalingFrames);
+    for (const auto& row : byViewport)
+    {
+      PrintScalingRow((std::to_string(row.first) + "^2").c_str(), row.second);
+    }
+  }
   return 0;
 }
