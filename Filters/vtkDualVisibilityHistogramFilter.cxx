@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDualVisibilityHistogramFilter.h"
 
+#include "dualvis/EmptySpace.h"
 #include "dualvis/TransferFunctionTable.h"
 #include "dualvis/VisibilityMath.h"
 #include "dualvis/VisibilityRayCaster.h"
@@ -32,6 +33,7 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 #include <vtkVolumeProperty.h>
+#include <vtkWeakPointer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -135,6 +137,7 @@ struct PartialResult
 {
   std::vector<dualvis::VisibilityHistogram> Histograms;
   std::uint64_t AlphaFixedPoint = 0;
+  dualvis::RayStatistics Statistics;
 };
 
 // Casts the rays of pixel rows [row0, row1) of a width x height image with the VTK-free
@@ -148,7 +151,8 @@ void CastRows(const dualvis::VisibilityRayCaster& caster, const double ndcToWorl
     {
       const dualvis::Ray ray =
         dualvis::PixelRay(ndcToWorld, col, static_cast<int>(row), width, height);
-      const dualvis::RayResult rayResult = caster.Cast(ray, result.Histograms.data());
+      const dualvis::RayResult rayResult =
+        caster.Cast(ray, result.Histograms.data(), &result.Statistics);
       float* pixel = rgba + 4 * (row * width + col);
       pixel[0] = static_cast<float>(rayResult.Color[0]);
       pixel[1] = static_cast<float>(rayResult.Color[1]);
@@ -160,8 +164,43 @@ void CastRows(const dualvis::VisibilityRayCaster& caster, const double ndcToWorl
 }
 } // namespace
 
+// Per volume: its block table, rebuilt when its scalars change, and its occupancy, recomputed
+// when its transfer function's opacity table changes.
+class vtkDualVisibilityHistogramFilter::vtkInternals
+{
+public:
+  struct VolumeEmptySpace
+  {
+    vtkWeakPointer<vtkDataArray> Scalars; // what Blocks was built from
+    vtkMTimeType DataTime = 0;            // the later of the scalars' and the image's MTime
+    dualvis::BlockMinMaxTable Blocks;
+    dualvis::BlockOccupancy Occupancy;
+
+    // The occupancy of @a scalars of @a image (as @a values on @a dims points) under
+    // @a transferFunction.
+    const dualvis::BlockOccupancy* Update(vtkImageData* image, vtkDataArray* scalars,
+      const float* values, const int dims[3],
+      const dualvis::TransferFunctionTable& transferFunction)
+    {
+      const vtkMTimeType dataTime = std::max(scalars->GetMTime(), image->GetMTime());
+      if (!this->Blocks.IsBuilt() || this->Scalars.GetPointer() != scalars ||
+        this->DataTime != dataTime ||
+        !std::equal(dims, dims + 3, this->Blocks.GetPointDimensions()))
+      {
+        this->Blocks.Build(values, dims);
+        this->Scalars = scalars;
+        this->DataTime = dataTime;
+      }
+      this->Occupancy.Update(this->Blocks, transferFunction);
+      return &this->Occupancy;
+    }
+  };
+  VolumeEmptySpace Volumes[vtkDualVisibilityHistogramFilter::MaximumNumberOfVolumes];
+};
+
 //------------------------------------------------------------------------------
 vtkDualVisibilityHistogramFilter::vtkDualVisibilityHistogramFilter()
+  : Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -180,6 +219,7 @@ vtkDualVisibilityHistogramFilter::~vtkDualVisibilityHistogramFilter()
   {
     this->SetVolumeProperty(i, nullptr);
   }
+  delete this->Internals;
 }
 
 int vtkDualVisibilityHistogramFilter::FillInputPortInformation(int port, vtkInformation* info)
@@ -387,6 +427,7 @@ int vtkDualVisibilityHistogramFilter::RequestData(
   image->Initialize();
   this->TotalAlpha = 0.0;
   std::fill_n(this->TotalVisibility, MaximumNumberOfVolumes, 0.0);
+  this->TakenSteps = this->SkippedSteps = this->SkippedSamples = 0;
 
   if (!this->Camera)
   {
@@ -496,6 +537,11 @@ int vtkDualVisibilityHistogramFilter::RequestData(
     volume.Sampler = dualvis::RayCastVolume::SamplerType(vs.Values, grid);
     volume.TransferFunction = MakeTransferFunctionTable(property, vs.Range, this->SampleDistance);
     volume.Binning = this->Settings.Binning(range);
+    if (this->EmptySpaceSkipping)
+    {
+      volume.EmptySpace = this->Internals->Volumes[m].Update(
+        input, array, vs.Values, grid.Dimensions, volume.TransferFunction);
+    }
     caster.AddVolume(volume);
     modalities.push_back(dualvis::MakeModalityHistogram(this->Settings, m, range));
   }
@@ -538,6 +584,7 @@ int vtkDualVisibilityHistogramFilter::RequestData(
 
   caster.SetSampleDistance(this->SampleDistance);
   caster.SetEarlyRayTermination(this->EarlyRayTermination);
+  caster.SetEmptySpaceSkipping(this->EmptySpaceSkipping);
   const int width = this->ImageSize[0];
   const int height = this->ImageSize[1];
   const double aspect = static_cast<double>(width) / height;
@@ -572,7 +619,11 @@ int vtkDualVisibilityHistogramFilter::RequestData(
         total.Histograms[m].Merge(part.Histograms[m]);
       }
       total.AlphaFixedPoint += part.AlphaFixedPoint;
+      total.Statistics.Merge(part.Statistics);
     });
+  this->TakenSteps = total.Statistics.TakenSteps;
+  this->SkippedSteps = total.Statistics.SkippedSteps;
+  this->SkippedSamples = total.Statistics.SkippedSamples;
 
   for (std::size_t m = 0; m < modalities.size(); ++m)
   {
@@ -595,6 +646,9 @@ void vtkDualVisibilityHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "EarlyRayTermination: " << (this->EarlyRayTermination ? "On" : "Off") << "\n";
+  os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "TakenSteps: " << this->TakenSteps << ", SkippedSteps: " << this->SkippedSteps
+     << ", SkippedSamples: " << this->SkippedSamples << "\n";
   os << indent << "NumberOfBins: " << this->Settings.GetNumberOfBins() << "\n";
   for (int m = 0; m < MaximumNumberOfVolumes; ++m)
   {

@@ -24,6 +24,12 @@
  * image, vtkImageData of the image size with a 4-component float array "RGBA"
  * (premultiplied colour and alpha; no shading).
  *
+ * Empty-space skipping (on by default) leaves out, in whole steps, the samples that would
+ * have opacity 0: per volume a table of min/max scalar over blocks of 8^3 points (rebuilt
+ * when the scalars change) and, per transfer-function change, the blocks where every opacity
+ * entry a sample could read is 0 (dualvis/EmptySpace.h). Tables and image are bit-identical
+ * with skipping on and off; the counters of the last update say how much was skipped.
+ *
  * Sums are kept in fixed point (dualvis::FixedPointBits), so results are bit-identical
  * whatever the number of threads. Rays run on vtkSMPTools; where VTK's backend is Sequential
  * (Debian's default) this filter uses the STDThread backend for its own loop.
@@ -108,6 +114,30 @@ public:
   vtkSetMacro(EarlyRayTermination, bool);
   vtkGetMacro(EarlyRayTermination, bool);
   vtkBooleanMacro(EarlyRayTermination, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Skip empty space: positions where every volume is transparent (or absent), and samples
+   * of a volume in a block its transfer function leaves transparent. Exact: tables and image
+   * are bit-identical with it off. Default on.
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Counters of the last update, summed over all rays: positions sampled (every position
+   * marched when skipping is off), positions skipped because every volume was empty or
+   * absent there, and samples of single volumes skipped in empty blocks at sampled positions.
+   * With early ray termination on or off, TakenSteps + SkippedSteps with skipping on equals
+   * TakenSteps with it off.
+   */
+  vtkGetMacro(TakenSteps, vtkTypeUInt64);
+  vtkGetMacro(SkippedSteps, vtkTypeUInt64);
+  vtkGetMacro(SkippedSamples, vtkTypeUInt64);
   ///@}
 
   ///@{
@@ -202,8 +232,15 @@ protected:
   vtkPlaneCollection* ClippingPlanes = nullptr;
   double TotalAlpha = 0.0;
   double TotalVisibility[MaximumNumberOfVolumes] = { 0.0, 0.0 };
+  bool EmptySpaceSkipping = true;
+  vtkTypeUInt64 TakenSteps = 0;
+  vtkTypeUInt64 SkippedSteps = 0;
+  vtkTypeUInt64 SkippedSamples = 0;
 
 private:
+  class vtkInternals; // the block tables and occupancies kept between updates
+  vtkInternals* Internals;
+
   vtkDualVisibilityHistogramFilter(const vtkDualVisibilityHistogramFilter&) = delete;
   void operator=(const vtkDualVisibilityHistogramFilter&) = delete;
 };

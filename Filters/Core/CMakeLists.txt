@@ -11,6 +11,7 @@
 set(_vtk_module_no_namespace_abi_mangling ON)
 
 set(sources
+  dualvis/EmptySpace.cxx
   dualvis/ImageGrid.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
@@ -18,6 +19,7 @@ set(sources
 
 set(headers
   dualvis/DICOMSliceHeader.h
+  dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
   dualvis/SeriesGeometry.h

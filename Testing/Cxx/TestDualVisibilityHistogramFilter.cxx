@@ -32,6 +32,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 
 using namespace dualvis::test;
@@ -756,4 +757,209 @@ TEST(HistogramFilterBadInput, InfiniteVoxelsAreNotCounted)
         << bad << " at " << voxel;
     }
   }
+}
+
+// --- Empty-space skipping: bit-identical on and off, and engaged where there is empty space --
+namespace
+{
+struct SkippingCounts
+{
+  vtkTypeUInt64 Taken = 0, Skipped = 0, SkippedSamples = 0;
+};
+
+// Runs @a filter with skipping off, then on: tables and image bit-identical, the positions
+// add up (taken + skipped with skipping = taken without). Returns the counts with skipping.
+SkippingCounts ExpectSkippingChangesNothing(vtkDualVisibilityHistogramFilter* filter)
+{
+  filter->EmptySpaceSkippingOff();
+  filter->Update();
+  vtkNew<vtkTable> off;
+  off->DeepCopy(filter->GetHistogramTable());
+  vtkNew<vtkImageData> offImage;
+  offImage->DeepCopy(filter->GetImage());
+  const vtkTypeUInt64 offTaken = filter->GetTakenSteps();
+  EXPECT_EQ(filter->GetSkippedSteps(), 0u);
+  EXPECT_EQ(filter->GetSkippedSamples(), 0u);
+  const double offAlpha = filter->GetTotalAlpha();
+
+  filter->EmptySpaceSkippingOn();
+  filter->Update();
+  ExpectSameTables(off, filter->GetHistogramTable());
+  ExpectSameImages(offImage, filter->GetImage());
+  EXPECT_EQ(filter->GetTotalAlpha(), offAlpha);
+  EXPECT_EQ(filter->GetTakenSteps() + filter->GetSkippedSteps(), offTaken);
+  return { filter->GetTakenSteps(), filter->GetSkippedSteps(), filter->GetSkippedSamples() };
+}
+} // namespace
+
+TEST(HistogramFilterEmptySpaceSkipping, OnByDefaultAndPrinted)
+{
+  vtkNew<vtkDualVisibilityHistogramFilter> filter;
+  EXPECT_TRUE(filter->GetEmptySpaceSkipping());
+  std::ostringstream os;
+  filter->Print(os);
+  EXPECT_NE(os.str().find("EmptySpaceSkipping: On"), std::string::npos);
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, PhantomIsBitIdenticalAndSkipsTheAir)
+{
+  PhantomScene scene;
+  for (bool early : { true, false })
+  {
+    scene.Filter->SetEarlyRayTermination(early);
+    const SkippingCounts on = ExpectSkippingChangesNothing(scene.Filter);
+    EXPECT_GT(on.Skipped, on.Taken / 4) << "air around the body, both volumes transparent";
+    EXPECT_GT(on.SkippedSamples, 0u) << "PET transparent where the CT is not";
+  }
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, ROICuboidAndClipPlanes)
+{
+  PhantomScene scene;
+  scene.Filter->SetROIEnabled(true);
+  scene.Filter->SetROIBounds(-100, 80, -60, 90, 300, 700);
+  vtkNew<vtkTransform> boxToWorld;
+  boxToWorld->Translate(10, 0, 0);
+  boxToWorld->RotateZ(17);
+  scene.Filter->SetROIMatrix(boxToWorld->GetMatrix());
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
+  EXPECT_GT(scene.Filter->GetTotalVisibility(0), 0.0);
+
+  vtkNew<vtkPlane> oblique;
+  oblique->SetOrigin(0, 0, 500);
+  oblique->SetNormal(0.2, 0.3, -1);
+  vtkNew<vtkPlane> side;
+  side->SetOrigin(30, 0, 0);
+  side->SetNormal(-1, 0.1, 0);
+  vtkNew<vtkPlaneCollection> planes;
+  planes->AddItem(oblique);
+  planes->AddItem(side);
+  scene.Filter->SetClippingPlanes(planes);
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
+  scene.Filter->SetROIEnabled(false);
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
+  EXPECT_GT(scene.Filter->GetTotalVisibility(1), 0.0);
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, CameraInsideTheVolume)
+{
+  PhantomScene scene;
+  const double inside[3] = { 20, -30, 700 }, focal[3] = { -50, 100, 300 }, up[3] = { 0, 0, 1 };
+  scene.Filter->SetCamera(MakeCamera(inside, focal, up, false, 60, 1, 2000));
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
+  EXPECT_GT(scene.Filter->GetTotalAlpha(), 0.0);
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, TransferFunctionEditsMakeEmptyBlocksVisible)
+{
+  // Bone and hot spots only: most blocks are empty. Then edits make air, soft tissue and the
+  // PET background visible: the occupancy follows each edit (a filter that never skipped
+  // gives the same tables and image after every edit).
+  PhantomScene scene;
+  auto bone = MakeRampProperty(400, 1200, 0.5, 8.0);
+  auto hot = MakeRampProperty(6, 20, 0.9, 8.0);
+  scene.Filter->SetVolumeProperty(0, bone);
+  scene.Filter->SetVolumeProperty(1, hot);
+  PhantomScene never;
+  never.Filter->SetVolumeProperty(0, bone);
+  never.Filter->SetVolumeProperty(1, hot);
+  never.Filter->EmptySpaceSkippingOff();
+  const auto compare = [&]()
+  {
+    scene.Filter->Update();
+    never.Filter->Update();
+    ExpectSameTables(never.Filter->GetHistogramTable(), scene.Filter->GetHistogramTable());
+    ExpectSameImages(never.Filter->GetImage(), scene.Filter->GetImage());
+    return SkippingCounts{ scene.Filter->GetTakenSteps(), scene.Filter->GetSkippedSteps(),
+      scene.Filter->GetSkippedSamples() };
+  };
+  const SkippingCounts narrow = compare();
+  EXPECT_GT(narrow.Skipped, narrow.Taken / 4);
+  const double boneOnly = scene.Filter->GetTotalVisibility(0);
+
+  // Soft tissue (around 0 HU) becomes visible.
+  bone->GetScalarOpacity()->AddPoint(-50, 0.0);
+  bone->GetScalarOpacity()->AddPoint(0, 0.2);
+  bone->GetScalarOpacity()->AddPoint(50, 0.0);
+  const SkippingCounts soft = compare();
+  EXPECT_GT(scene.Filter->GetTotalVisibility(0), boneOnly);
+  EXPECT_LT(soft.Skipped, narrow.Skipped);
+
+  // The PET background (about 1 SUV) becomes visible.
+  hot->GetScalarOpacity()->RemoveAllPoints();
+  hot->GetScalarOpacity()->AddPoint(0, 0.0);
+  hot->GetScalarOpacity()->AddPoint(0.5, 0.0);
+  hot->GetScalarOpacity()->AddPoint(1.0, 0.3);
+  hot->GetScalarOpacity()->AddPoint(1.5, 0.0);
+  compare();
+
+  // Air (-1000 HU) becomes visible: little is left to skip, and it is still the same.
+  bone->GetScalarOpacity()->AddPoint(-1024, 0.01);
+  bone->GetScalarOpacity()->AddPoint(-900, 0.0);
+  const SkippingCounts air = compare();
+  EXPECT_LT(air.Skipped, soft.Skipped);
+
+  // And back to bone only: the blocks are empty again.
+  scene.Filter->SetVolumeProperty(0, MakeRampProperty(400, 1200, 0.5, 8.0));
+  never.Filter->SetVolumeProperty(0, scene.Filter->GetVolumeProperty(0));
+  scene.Filter->SetVolumeProperty(1, MakeRampProperty(6, 20, 0.9, 8.0));
+  never.Filter->SetVolumeProperty(1, scene.Filter->GetVolumeProperty(1));
+  EXPECT_EQ(compare().Skipped, narrow.Skipped);
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, ShiftedAndRotatedGridsAndSampleDistances)
+{
+  PhantomScene scene;
+  scene.Source->Update();
+  vtkNew<vtkImageData> pet;
+  pet->DeepCopy(scene.Source->GetOutput(1));
+  const double* origin = pet->GetOrigin();
+  pet->SetOrigin(origin[0] + 7.3, origin[1] - 3.1, origin[2] + 20.7);
+  const double c = std::cos(0.2), s = std::sin(0.2);
+  pet->SetDirectionMatrix(c, -s, 0, s, c, 0, 0, 0, 1);
+  scene.Filter->SetSecondVolumeData(pet);
+  for (double sampleDistance : { 4.0, 1.7, 9.3 })
+  {
+    scene.Filter->SetSampleDistance(sampleDistance);
+    EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u) << sampleDistance;
+  }
+  // The CT rotated and shifted too (its own grid, not the camera's axes).
+  vtkNew<vtkImageData> ct;
+  ct->DeepCopy(scene.Source->GetOutput(0));
+  ct->SetDirectionMatrix(1, 0, 0, 0, c, -s, 0, s, c);
+  ct->SetOrigin(ct->GetOrigin()[0] - 2.2, ct->GetOrigin()[1] + 5.5, ct->GetOrigin()[2]);
+  scene.Filter->SetFirstVolumeData(ct);
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
+}
+
+TEST(HistogramFilterEmptySpaceSkipping, DataChangesRebuildTheBlocks)
+{
+  // Values edited in place (the array marked modified): the block table follows.
+  PhantomScene scene;
+  scene.Source->Update();
+  vtkNew<vtkImageData> ct;
+  ct->DeepCopy(scene.Source->GetOutput(0));
+  scene.Filter->SetFirstVolumeData(ct);
+  PhantomScene never;
+  never.Filter->SetFirstVolumeData(ct);
+  never.Filter->EmptySpaceSkippingOff();
+  scene.Filter->Update();
+  vtkDataArray* values = ct->GetPointData()->GetScalars();
+  // A slab of soft tissue in the air in front of the body, then NaN holes in it.
+  const int* dims = ct->GetDimensions();
+  for (int k = 0; k < dims[2]; ++k)
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      values->SetComponent(i + dims[0] * (1 + dims[1] * k), 0,
+        (i + k) % 7 == 0 ? std::numeric_limits<double>::quiet_NaN() : 100.0);
+    }
+  values->Modified();
+  scene.Filter->Update();
+  never.Filter->Update();
+  ExpectSameTables(never.Filter->GetHistogramTable(), scene.Filter->GetHistogramTable());
+  ExpectSameImages(never.Filter->GetImage(), scene.Filter->GetImage());
+  EXPECT_GT(scene.Filter->GetSkippedSteps(), 0u);
+  // A CT alone.
+  scene.Filter->SetSecondVolumeConnection(nullptr);
+  EXPECT_GT(ExpectSkippingChangesNothing(scene.Filter).Skipped, 0u);
 }

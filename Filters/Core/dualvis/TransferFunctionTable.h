@@ -65,6 +65,19 @@ public:
     f = x - i;
   }
 
+  /// The entries a scalar in [@a low, @a high] can read: @a first to @a last (Locate is
+  /// monotone in the scalar, and a located position reads entries i and i + 1).
+  void EntriesRead(double low, double high, int& first, int& last) const
+  {
+    double f;
+    this->Locate(low, first, f);
+    this->Locate(high, last, f);
+    last += 1;
+  }
+
+  /// The corrected opacity entries (Size of them; all 0 until SetOpacity).
+  const std::vector<float>& GetOpacities() const { return this->Opacity; }
+
   /// Corrected opacity at a located position.
   double OpacityAt(int i, double f) const
   {

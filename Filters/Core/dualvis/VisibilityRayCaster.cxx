@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace dualvis
 {
@@ -22,6 +23,104 @@ void Unproject(const double m[16], double x, double y, double z, double p[3])
   {
     p[r] = h[r] / h[3];
   }
+}
+
+// Where one volume's sample at one position stands for empty-space skipping.
+enum class SampleState
+{
+  Sample,  // sample it
+  Outside, // more than half a point outside the volume's bounds: the sampler refuses it
+  Empty    // in a block whose every sample has opacity <= 0 or is not finite
+};
+
+// One volume's empty space along one ray, in the kernel's ray parameter t (from the entry).
+struct SkipVolume
+{
+  const BlockOccupancy* Occupancy = nullptr; // nullptr: no block is known to be empty
+  const BlockMinMaxTable* Blocks = nullptr;
+  double Before = 0.0; // the ray is within half a point of the bounds for Before <= t <= After
+  double After = -1.0;
+};
+
+// The interval of t where idx + t * didx lies in [-0.5, dims - 0.5] on every axis (the point
+// bounds grown by half a point); Before > After where it never does.
+void HalfPointBox(const int dims[3], const double idx[3], const double didx[3], SkipVolume& v)
+{
+  v.Before = -std::numeric_limits<double>::infinity();
+  v.After = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = -0.5, hi = dims[a] - 0.5;
+    if (didx[a] == 0.0)
+    {
+      if (!(idx[a] >= lo && idx[a] <= hi))
+      {
+        v.Before = std::numeric_limits<double>::infinity();
+        v.After = -v.Before;
+        return;
+      }
+      continue;
+    }
+    double ta = (lo - idx[a]) / didx[a];
+    double tb = (hi - idx[a]) / didx[a];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    v.Before = std::max(v.Before, ta);
+    v.After = std::min(v.After, tb);
+  }
+}
+
+// The state of volume @a v's sample at index position @a at (ray parameter @a t). Outside or
+// Empty: every position of the ray from t up to (not including) @a until adds nothing either.
+SampleState Classify(const SkipVolume& v, const double idx[3], const double didx[3], double t,
+  const double at[3], double& until)
+{
+  if (t < v.Before || v.Before > v.After)
+  {
+    until = v.Before <= v.After ? v.Before : std::numeric_limits<double>::infinity();
+    return SampleState::Outside;
+  }
+  if (t > v.After)
+  {
+    until = std::numeric_limits<double>::infinity(); // a line leaves a box once
+    return SampleState::Outside;
+  }
+  if (!v.Occupancy)
+  {
+    return SampleState::Sample;
+  }
+  const BlockMinMaxTable& blocks = *v.Blocks;
+  int b[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    b[a] = blocks.BlockOf(a, at[a]);
+    if (b[a] < 0)
+    {
+      return SampleState::Sample;
+    }
+  }
+  if (v.Occupancy->IsVisible(blocks.BlockIndex(b[0], b[1], b[2])))
+  {
+    return SampleState::Sample;
+  }
+  // Where the ray leaves the block's positions (the outer blocks reach on past the bounds).
+  constexpr int B = BlockMinMaxTable::BlockSize;
+  const int* nb = blocks.GetBlockDimensions();
+  until = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (didx[a] > 0.0 && b[a] < nb[a] - 1)
+    {
+      until = std::min(until, ((b[a] + 1) * B - 0.5 - idx[a]) / didx[a]);
+    }
+    else if (didx[a] < 0.0 && b[a] > 0)
+    {
+      until = std::min(until, (b[a] * B - 0.5 - idx[a]) / didx[a]);
+    }
+  }
+  return SampleState::Empty;
 }
 } // namespace
 
@@ -75,7 +174,8 @@ bool VisibilityRayCaster::AddClipPlane(const double origin[3], const double norm
   return true;
 }
 
-RayResult VisibilityRayCaster::Cast(const Ray& ray, VisibilityHistogram* histograms) const
+RayResult VisibilityRayCaster::Cast(
+  const Ray& ray, VisibilityHistogram* histograms, RayStatistics* statistics) const
 {
   const double* o = ray.Origin;
   const double* d = ray.Direction;
@@ -134,56 +234,150 @@ RayResult VisibilityRayCaster::Cast(const Ray& ray, VisibilityHistogram* histogr
   }
 
   RayAlpha alpha;
+  // Samples volume m at index position at (ray parameter t) and composites it; the ROI box is
+  // tested once per position, at its first sample that composites.
+  const auto composite =
+    [&](std::size_t m, const double at[3], double t, bool& counted, bool& roiTested)
+  {
+    const RayCastVolume& v = this->Volumes[m];
+    double scalar;
+    if (!v.Sampler.SampleAtIndex(at, scalar) || !std::isfinite(scalar))
+    {
+      return; // outside this volume, or touching NaN or +-inf: not a usable sample
+    }
+    int ti;
+    double tf;
+    v.TransferFunction.Locate(scalar, ti, tf);
+    const double a = v.TransferFunction.OpacityAt(ti, tf);
+    if (a <= 0.0)
+    {
+      return;
+    }
+    const double visibility = alpha.Composite(a); // a * (1 - A)
+    double color[3];
+    v.TransferFunction.ColorAt(ti, tf, color);
+    for (int c = 0; c < 3; ++c)
+    {
+      result.Color[c] += visibility * color[c];
+    }
+    if (!roiTested && this->ROI.Enabled)
+    {
+      roiTested = true;
+      const double tw = tEnter + t;
+      const double p[3] = { o[0] + tw * d[0], o[1] + tw * d[1], o[2] + tw * d[2] };
+      counted = !this->ROI.Empty && this->ROI.Contains(p);
+    }
+    if (counted)
+    {
+      histograms[m].Add(v.Binning.Bin(scalar), visibility); // VH_m[bin(s)] += visibility
+    }
+  };
+
   // As VTK's ray caster (jittering off): the first sample is one step past the entry, the
   // last one at or before the exit (a small tolerance keeps one on the exit face).
   const auto steps =
     static_cast<long long>(std::floor((tExit - tEnter) / this->SampleDistance + 1e-6));
-  for (long long k = 1; k <= steps; ++k)
+  RayStatistics counts;
+  if (!this->EmptySpaceSkipping)
   {
-    const double t = k * this->SampleDistance;
-    bool counted = !this->ROI.Enabled;
-    bool roiTested = false;
-    for (std::size_t m = 0; m < nv; ++m) // first volume, then second, at each position
+    for (long long k = 1; k <= steps; ++k)
+    {
+      const double t = k * this->SampleDistance;
+      bool counted = !this->ROI.Enabled;
+      bool roiTested = false;
+      for (std::size_t m = 0; m < nv; ++m) // first volume, then second, at each position
+      {
+        const double at[3] = { idx[m][0] + t * didx[m][0], idx[m][1] + t * didx[m][1],
+          idx[m][2] + t * didx[m][2] };
+        composite(m, at, t, counted, roiTested);
+      }
+      ++counts.TakenSteps;
+      if (this->EarlyRayTermination && alpha.IsOpaque())
+      {
+        break;
+      }
+    }
+  }
+  else
+  {
+    SkipVolume skip[MaximumNumberOfVolumes];
+    for (std::size_t m = 0; m < nv; ++m)
     {
       const RayCastVolume& v = this->Volumes[m];
-      const double at[3] = { idx[m][0] + t * didx[m][0], idx[m][1] + t * didx[m][1],
-        idx[m][2] + t * didx[m][2] };
-      double scalar;
-      if (!v.Sampler.SampleAtIndex(at, scalar) || !std::isfinite(scalar))
+      const int* dims = v.Sampler.GetGrid().Dimensions;
+      HalfPointBox(dims, idx[m], didx[m], skip[m]);
+      if (v.EmptySpace && v.EmptySpace->GetBlocks() &&
+        v.EmptySpace->IsFor(*v.EmptySpace->GetBlocks()) &&
+        std::equal(dims, dims + 3, v.EmptySpace->GetBlocks()->GetPointDimensions()))
       {
-        continue; // outside this volume, or touching NaN or +-inf: not a usable sample
+        skip[m].Occupancy = v.EmptySpace;
+        skip[m].Blocks = v.EmptySpace->GetBlocks();
       }
-      int ti;
-      double tf;
-      v.TransferFunction.Locate(scalar, ti, tf);
-      const double a = v.TransferFunction.OpacityAt(ti, tf);
-      if (a <= 0.0)
+    }
+    for (long long k = 1; k <= steps; ++k)
+    {
+      const double t = k * this->SampleDistance;
+      double at[MaximumNumberOfVolumes][3];
+      SampleState state[MaximumNumberOfVolumes];
+      bool any = false;
+      double until = std::numeric_limits<double>::infinity();
+      for (std::size_t m = 0; m < nv; ++m)
       {
+        for (int a = 0; a < 3; ++a)
+        {
+          at[m][a] = idx[m][a] + t * didx[m][a];
+        }
+        double volumeUntil;
+        state[m] = Classify(skip[m], idx[m], didx[m], t, at[m], volumeUntil);
+        if (state[m] == SampleState::Sample)
+        {
+          any = true;
+        }
+        else
+        {
+          until = std::min(until, volumeUntil);
+        }
+      }
+      if (!any)
+      {
+        // Nothing here, nor at any position before until: go on at the first one at or past it.
+        long long next = k + 1;
+        const double stepsUntil = until / this->SampleDistance;
+        if (stepsUntil >= static_cast<double>(steps) + 1.0)
+        {
+          next = steps + 1;
+        }
+        else if (stepsUntil > static_cast<double>(k + 1)) // also false for NaN
+        {
+          next = static_cast<long long>(std::ceil(stepsUntil));
+        }
+        counts.SkippedSteps += static_cast<std::uint64_t>(next - k);
+        k = next - 1;
         continue;
       }
-      const double visibility = alpha.Composite(a); // a * (1 - A)
-      double color[3];
-      v.TransferFunction.ColorAt(ti, tf, color);
-      for (int c = 0; c < 3; ++c)
+      bool counted = !this->ROI.Enabled;
+      bool roiTested = false;
+      for (std::size_t m = 0; m < nv; ++m) // first volume, then second, at each position
       {
-        result.Color[c] += visibility * color[c];
+        if (state[m] == SampleState::Sample)
+        {
+          composite(m, at[m], t, counted, roiTested);
+        }
+        else if (state[m] == SampleState::Empty)
+        {
+          ++counts.SkippedSamples;
+        }
       }
-      if (!roiTested && this->ROI.Enabled)
+      ++counts.TakenSteps;
+      if (this->EarlyRayTermination && alpha.IsOpaque())
       {
-        roiTested = true;
-        const double tw = tEnter + t;
-        const double p[3] = { o[0] + tw * d[0], o[1] + tw * d[1], o[2] + tw * d[2] };
-        counted = !this->ROI.Empty && this->ROI.Contains(p);
-      }
-      if (counted)
-      {
-        histograms[m].Add(v.Binning.Bin(scalar), visibility); // VH_m[bin(s)] += visibility
+        break;
       }
     }
-    if (this->EarlyRayTermination && alpha.IsOpaque())
-    {
-      break;
-    }
+  }
+  if (statistics)
+  {
+    statistics->Merge(counts);
   }
   result.Alpha = alpha.Value();
   return result;

@@ -8,10 +8,12 @@
 #define dualvis_VisibilityRayCaster_h
 
 #include "DualVisibilityCoreModule.h"
+#include "dualvis/EmptySpace.h"
 #include "dualvis/TransferFunctionTable.h"
 #include "dualvis/TrilinearSampler.h"
 #include "dualvis/VisibilityMath.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace dualvis
@@ -25,6 +27,9 @@ struct RayCastVolume
   SamplerType Sampler;
   TransferFunctionTable TransferFunction;
   HistogramBinning Binning;
+  /// Optional, not owned: the blocks TransferFunction leaves empty, for skipping. Used only
+  /// while it is up to date for a table of the sampler's dimensions.
+  const BlockOccupancy* EmptySpace = nullptr;
 };
 
 /// A clip plane: keeps the points p with Normal . (p - Origin) >= 0 (Normal of unit length).
@@ -79,6 +84,21 @@ struct RayResult
   double Alpha = 0.0;
 };
 
+/// What a ray did, for counting (added to by Cast).
+struct RayStatistics
+{
+  std::uint64_t TakenSteps = 0;     ///< positions where some volume was sampled
+  std::uint64_t SkippedSteps = 0;   ///< positions where none was: each empty or outside there
+  std::uint64_t SkippedSamples = 0; ///< at taken positions, samples left out in empty blocks
+
+  void Merge(const RayStatistics& other)
+  {
+    this->TakenSteps += other.TakenSteps;
+    this->SkippedSteps += other.SkippedSteps;
+    this->SkippedSamples += other.SkippedSamples;
+  }
+};
+
 /// Casts rays front to back through the volumes, as VTK's GPU ray caster does with jittering
 /// off, and adds each sample's visibility to its modality's histogram:
 ///
@@ -91,6 +111,13 @@ struct RayResult
 /// and a sample touching a NaN or infinite scalar, or of opacity 0, is skipped. Colour is
 /// composited with the same weights. The ROI box is tested once per position. With early
 /// termination a ray stops after the position where A exceeds EarlyTerminationAlpha.
+///
+/// Empty-space skipping (on by default) leaves out, in whole steps, the positions where every
+/// volume is either more than half a point outside its bounds or in a block its occupancy
+/// calls empty (RayCastVolume::EmptySpace), and at the other positions the samples of volumes
+/// in empty blocks. Positions stay k * SampleDistance from the entry, so every sample taken is
+/// the one taken without skipping, and every sample left out is one the kernel would skip
+/// (opacity <= 0, not finite, or outside): image and histograms are bit-identical either way.
 class DUALVISIBILITYCORE_EXPORT VisibilityRayCaster
 {
 public:
@@ -123,10 +150,18 @@ public:
   bool GetEarlyRayTermination() const { return this->EarlyRayTermination; }
   ///@}
 
+  ///@{
+  /// Skip empty space (see above). Default on.
+  void SetEmptySpaceSkipping(bool on) { this->EmptySpaceSkipping = on; }
+  bool GetEmptySpaceSkipping() const { return this->EmptySpaceSkipping; }
+  ///@}
+
   /// Casts @a ray; adds to @a histograms[m] (one per volume, each with its volume's number of
-  /// bins) the visibility of volume m's counted samples. Safe to call from several threads
-  /// with histograms of their own.
-  RayResult Cast(const Ray& ray, VisibilityHistogram* histograms) const;
+  /// bins) the visibility of volume m's counted samples, and to @a statistics (optional) what
+  /// the ray sampled and skipped. Safe to call from several threads with histograms and
+  /// statistics of their own.
+  RayResult Cast(
+    const Ray& ray, VisibilityHistogram* histograms, RayStatistics* statistics = nullptr) const;
 
 private:
   std::vector<RayCastVolume> Volumes;
@@ -134,6 +169,7 @@ private:
   ROICuboid ROI;
   double SampleDistance = 1.0;
   bool EarlyRayTermination = true;
+  bool EmptySpaceSkipping = true;
 };
 
 } // namespace dualvis
