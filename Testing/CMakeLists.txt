@@ -93,6 +93,8 @@ set_tests_properties(Rendering.VolumeMapper.NoShaderStorageBuffers PROPERTIES
   FAIL_REGULAR_EXPRESSION "SKIPPED")
 add_subdirectory(IO)
 add_subdirectory(Preprocessing)
+# The real ParaView GUI: the Dual Visibility dock panel driven inside paraview.
+add_subdirectory(GUI)
 
 # The installed tree alone: find_package(DualVisibility) from a downstream project, and
 # pvpython with the installed package and plugin.

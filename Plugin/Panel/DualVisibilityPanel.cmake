@@ -1,0 +1,46 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
+# The "Dual Visibility" dock panel (Qt, client side). Included by Plugin/CMakeLists.txt before
+# paraview_add_plugin; sets dualvisibility_panel_interfaces and dualvisibility_panel_sources
+# (empty without ParaView's Qt GUI) and dualvisibility_panel_libraries for the plugin target.
+set(dualvisibility_panel_interfaces)
+set(dualvisibility_panel_sources)
+set(dualvisibility_panel_libraries)
+if (PARAVIEW_USE_QT)
+  # ParaView's Qt libraries bring VTK's whole link interface, readers included, which the
+  # top-level find_package(ParaView COMPONENTS RemotingViews) did not resolve. Those targets
+  # were imported in the top directory, so what they name must be global. The shared
+  # libraries already name their external libraries (DT_NEEDED): where a development package
+  # is absent here (libhdf5-dev, libnetcdf-dev, libqt5opengl5-dev), an empty imported target
+  # is enough to link the plugin.
+  find_package(Qt5 REQUIRED COMPONENTS Core Gui Widgets Network)
+  find_package(Qt5OpenGL QUIET)
+  find_package(LibXml2 QUIET)
+  find_package(Boost QUIET)
+  foreach (dualvisibility_external IN ITEMS Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Network
+                                            Qt5::OpenGL LibXml2::LibXml2 Boost::boost
+                                            hdf5::hdf5 hdf5::hdf5_hl NetCDF::NetCDF)
+    if (NOT TARGET ${dualvisibility_external})
+      add_library(${dualvisibility_external} INTERFACE IMPORTED GLOBAL)
+    else ()
+      get_property(dualvisibility_global TARGET ${dualvisibility_external} PROPERTY IMPORTED_GLOBAL)
+      if (NOT dualvisibility_global)
+        set_property(TARGET ${dualvisibility_external} PROPERTY IMPORTED_GLOBAL TRUE)
+      endif ()
+    endif ()
+  endforeach ()
+  paraview_plugin_add_dock_window(
+    CLASS_NAME pqDualVisibilityPanel
+    DOCK_AREA  Right
+    INTERFACES dualvisibility_panel_interfaces
+    SOURCES    dualvisibility_panel_sources)
+  list(APPEND dualvisibility_panel_sources
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.h"
+    # The GUI test (Testing/GUI), run only where DUALVISIBILITY_PANEL_TEST is set.
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.h")
+  set(dualvisibility_panel_libraries
+    ParaView::pqComponents ParaView::pqCore
+    ParaView::RemotingServerManager ParaView::RemotingViews Qt5::Widgets)
+endif ()

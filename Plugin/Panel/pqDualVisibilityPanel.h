@@ -1,0 +1,145 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   pqDualVisibilityPanel
+ * @brief   the "Dual Visibility" dock panel: each modality's opacity transfer function edited
+ *          over its live visibility histogram, with totals and a PET range readout
+ *
+ * For the active display shown as "Dual Visibility Volume" the panel holds one
+ * pqTransferFunctionWidget per modality (ParaView's own editor, the one inside the Color Map
+ * Editor) on the very proxies that display renders with: the CT's ScalarOpacityFunction and
+ * LookupTable, the PET's PETScalarOpacityFunction and PETLookupTable. An edit in the panel is
+ * pushed to the proxy's "Points" property in an undo set, so it shows in the Color Map Editor
+ * and Edit > Undo takes it back; an edit there (or an undo) shows here.
+ *
+ * Behind each curve: that modality's visibility histogram of the display in its view, fetched
+ * after every render of the view through a private "Visibility Histograms" source (not in the
+ * pipeline browser, not saved in state files). Bars are linear or log10(1 + v) ("Log scale").
+ * Readouts: each modality's total visibility and, for a PET value range (two spin boxes, in
+ * the PET's units, SUV), the visibility of the bins whose centre lies in it: absolute and as
+ * a share of the PET total, as `dualvisibility.pv.visible_fraction` counts it. The number of
+ * bins is the representation's NumberOfBins property.
+ *
+ * It does not: edit colours (the Color Map Editor does), draw the data histogram, or offer
+ * histogram ranges and modality names (the representation has no such properties yet).
+ *
+ * @sa pqTransferFunctionWidget vtkVisibilityHistogramSource
+ */
+#ifndef pqDualVisibilityPanel_h
+#define pqDualVisibilityPanel_h
+
+#include <QDockWidget>
+#include <QPointer>
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QSpinBox;
+class pqDataRepresentation;
+class pqTransferFunctionWidget;
+class pqView;
+class vtkEventQtSlotConnect;
+class vtkObject;
+class vtkSMProxy;
+class vtkSMSourceProxy;
+class vtkTable;
+
+class pqDualVisibilityPanel : public QDockWidget
+{
+  Q_OBJECT
+  typedef QDockWidget Superclass;
+
+public:
+  pqDualVisibilityPanel(const QString& title, QWidget* parent = nullptr,
+    Qt::WindowFlags flags = Qt::WindowFlags());
+  pqDualVisibilityPanel(QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
+  ~pqDualVisibilityPanel() override;
+
+  enum Modality
+  {
+    CT = 0,
+    PET = 1
+  };
+
+  /// The display the panel edits (null: none shown as Dual Visibility Volume is active).
+  pqDataRepresentation* representation() const;
+  /// The opacity function and colour map proxies the editor of @a m edits.
+  vtkSMProxy* opacityFunctionProxy(Modality m) const;
+  vtkSMProxy* colorMapProxy(Modality m) const;
+  /// The editor of @a m (ParaView's pqTransferFunctionWidget).
+  pqTransferFunctionWidget* editor(Modality m) const;
+  /// The histogram table fetched after the last render (the "Visibility Histograms" table
+  /// contract), null before any; and the bars drawn behind the curve of @a m (bin centre,
+  /// bar height), null where there is nothing to draw.
+  vtkTable* histogramTable() const;
+  vtkTable* barTable(Modality m) const;
+  /// Readouts: total visibility of @a m; PET visibility in the picked range, absolute and as
+  /// a share of the PET total (0 where the total is 0).
+  double totalVisibility(Modality m) const;
+  double rangeVisibility() const;
+  double rangeShare() const;
+  /// The picked PET range (bin centres in [low, high] count).
+  void setPETRange(double low, double high);
+  /// How many times the histograms were fetched (after renders).
+  int histogramUpdates() const { return this->Updates; }
+
+public Q_SLOTS:
+  /// Shows @a repr (or nothing where it is not shown as Dual Visibility Volume).
+  void setRepresentation(pqDataRepresentation* repr);
+  /// Fetches the histograms of the display in its view and redraws bars and readouts.
+  void updateHistograms();
+
+private Q_SLOTS:
+  void refresh();
+  void scheduleRefresh();
+  void scheduleHistogramUpdate();
+  void commitOpacity(int modality);
+  void updateBars();
+  void updateReadouts();
+  void setNumberOfBins();
+
+private:
+  Q_DISABLE_COPY(pqDualVisibilityPanel)
+  void constructor();
+  void releaseHistogramSource();
+  void setView(pqView* view);
+
+  struct Editor
+  {
+    QGroupBox* Group = nullptr;
+    pqTransferFunctionWidget* Widget = nullptr;
+    QLabel* Total = nullptr;
+    vtkSmartPointer<vtkSMProxy> OpacityProxy;
+    vtkSmartPointer<vtkSMProxy> ColorProxy;
+    vtkSmartPointer<vtkTable> Bars;
+    QString Name;
+    double TotalVisibility = 0.0;
+  };
+  std::array<Editor, 2> Editors;
+  QLabel* Status = nullptr;
+  QCheckBox* LogScale = nullptr;
+  QDoubleSpinBox* RangeLow = nullptr;
+  QDoubleSpinBox* RangeHigh = nullptr;
+  QLabel* RangeReadout = nullptr;
+  QSpinBox* Bins = nullptr;
+
+  QPointer<pqDataRepresentation> Representation;
+  QPointer<pqView> View;
+  vtkSmartPointer<vtkEventQtSlotConnect> RepresentationConnection;
+  vtkSmartPointer<vtkSMSourceProxy> HistogramSource;
+  vtkSmartPointer<vtkSMSourceProxy> Reducer;
+  vtkSmartPointer<vtkSMSourceProxy> Fetcher;
+  vtkSmartPointer<vtkTable> Table;
+  double RangeVisibility = 0.0;
+  double RangeShare = 0.0;
+  int Updates = 0;
+  bool RefreshPending = false;
+  bool UpdatePending = false;
+};
+
+#endif

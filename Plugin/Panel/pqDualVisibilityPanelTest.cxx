@@ -1,0 +1,419 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqDualVisibilityPanelTest.h"
+
+#include "pqDualVisibilityPanel.h"
+#include "vtkDualVisibilityVolumeRepresentation.h"
+
+#include <pqActiveObjects.h>
+#include <pqApplicationCore.h>
+#include <pqDataRepresentation.h>
+#include <pqServerManagerModel.h>
+#include <pqTransferFunctionWidget.h>
+#include <pqUndoStack.h>
+#include <pqView.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCompositeRepresentation.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPVXMLElement.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkSMProxyLocator.h>
+#include <vtkPointData.h>
+#include <vtkScalarsToColors.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMProxy.h>
+#include <vtkSMSessionProxyManager.h>
+#include <vtkSMTransferFunctionManager.h>
+#include <vtkSMViewProxy.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkNew.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QMainWindow>
+#include <QTextStream>
+#include <QThread>
+#include <QTimer>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+pqDataRepresentation* FindDualDisplay()
+{
+  pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
+  for (pqDataRepresentation* repr : model->findItems<pqDataRepresentation*>())
+  {
+    vtkSMProxy* proxy = repr->getProxy();
+    if (proxy->GetProperty("Representation") && proxy->GetProperty("PETScalarOpacityFunction") &&
+      QString(vtkSMPropertyHelper(proxy, "Representation").GetAsString()) ==
+        "Dual Visibility Volume" &&
+      repr->getView())
+    {
+      return repr;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<double> Points(vtkSMProxy* pwf)
+{
+  return vtkSMPropertyHelper(pwf, "Points").GetArray<double>();
+}
+
+std::vector<double> Column(vtkTable* table, int column)
+{
+  std::vector<double> values;
+  vtkDataArray* array = table ? vtkDataArray::SafeDownCast(table->GetColumn(column)) : nullptr;
+  for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+  {
+    values.push_back(array->GetComponent(r, 0));
+  }
+  return values;
+}
+
+vtkSmartPointer<vtkImageData> Capture(pqView* view)
+{
+  return vtkSmartPointer<vtkImageData>::Take(view->getViewProxy()->CaptureWindow(1));
+}
+
+bool SameImage(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* pa = a ? a->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* pb = b ? b->GetPointData()->GetScalars() : nullptr;
+  if (!pa || !pb || pa->GetNumberOfValues() != pb->GetNumberOfValues())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < pa->GetNumberOfValues(); ++i)
+  {
+    if (pa->GetVariantValue(i).ToDouble() != pb->GetVariantValue(i).ToDouble())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+QString Join(const std::vector<double>& values)
+{
+  QStringList text;
+  for (double v : values)
+  {
+    text << QString::number(v);
+  }
+  return text.join(' ');
+}
+} // namespace
+
+//-----------------------------------------------------------------------------
+pqDualVisibilityPanelTest::pqDualVisibilityPanelTest(
+  pqDualVisibilityPanel* panel, const QString& outputDirectory)
+  : QObject(panel)
+  , Panel(panel)
+  , Output(outputDirectory)
+{
+  QDir().mkpath(this->Output);
+  // The state file loads after the main window is up (with events processed in between).
+  QObject::connect(pqApplicationCore::instance(), &pqApplicationCore::stateLoaded, this,
+    [this]() { this->StateLoaded = true; });
+  QTimer::singleShot(1000, this, &pqDualVisibilityPanelTest::poll);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::poll()
+{
+  // Wait for the state file's Dual Visibility Volume display (at most 3 minutes).
+  if (!(this->StateLoaded && FindDualDisplay()) && ++this->Polls < 360)
+  {
+    QTimer::singleShot(500, this, &pqDualVisibilityPanelTest::poll);
+    return;
+  }
+  this->check(this->StateLoaded, "the state file was loaded");
+  this->waitFor([]() { return false; }, 2000); // let the views settle
+  this->run();
+  this->finish();
+}
+
+//-----------------------------------------------------------------------------
+bool pqDualVisibilityPanelTest::check(bool condition, const QString& what)
+{
+  this->Log << QString("%1: %2").arg(condition ? "ok" : "FAILED", what);
+  if (!condition)
+  {
+    ++this->Failures;
+  }
+  return condition;
+}
+
+//-----------------------------------------------------------------------------
+bool pqDualVisibilityPanelTest::waitFor(const std::function<bool()>& condition, int milliseconds)
+{
+  QElapsedTimer clock;
+  clock.start();
+  while (!condition())
+  {
+    if (clock.elapsed() > milliseconds)
+    {
+      return false;
+    }
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    QThread::msleep(20);
+  }
+  return true;
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::run()
+{
+  pqDualVisibilityPanel* panel = this->Panel;
+  pqDataRepresentation* repr = FindDualDisplay();
+  if (!this->check(panel && repr, "a display shown as Dual Visibility Volume was loaded"))
+  {
+    return;
+  }
+  pqView* view = repr->getView();
+  vtkSMProxy* display = repr->getProxy();
+
+  // The user's steps: select the CT (its display becomes active) and show the panel.
+  pqActiveObjects::instance().setActiveView(view);
+  pqActiveObjects::instance().setActivePort(repr->getOutputPortFromInput());
+  panel->show();
+  panel->raise();
+  if (auto* window = qobject_cast<QMainWindow*>(panel->window()))
+  {
+    window->resize(1280, 1000);
+    window->resizeDocks({ panel }, { 470 }, Qt::Horizontal);
+  }
+  this->check(this->waitFor([&]() { return panel->representation() == repr; }, 10000),
+    "the panel follows the active Dual Visibility Volume display");
+
+  // The very proxies ParaView renders with and its Color Map Editor edits.
+  vtkSMProxy* petPWF = vtkSMPropertyHelper(display, "PETScalarOpacityFunction").GetAsProxy();
+  vtkSMProxy* petLUT = vtkSMPropertyHelper(display, "PETLookupTable").GetAsProxy();
+  vtkSMProxy* ctPWF = vtkSMPropertyHelper(display, "ScalarOpacityFunction").GetAsProxy();
+  vtkNew<vtkSMTransferFunctionManager> manager;
+  vtkSMSessionProxyManager* pxm = display->GetSessionProxyManager();
+  this->check(petPWF && panel->opacityFunctionProxy(pqDualVisibilityPanel::PET) == petPWF,
+    "the PET editor edits the display's PETScalarOpacityFunction");
+  this->check(panel->colorMapProxy(pqDualVisibilityPanel::PET) == petLUT,
+    "the PET editor shows the display's PETLookupTable");
+  this->check(manager->GetOpacityTransferFunction("SUV", pxm) == petPWF &&
+      petLUT && vtkSMPropertyHelper(petLUT, "ScalarOpacityFunction").GetAsProxy() == petPWF,
+    "it is the SUV opacity function the Color Map Editor edits (the transfer-function "
+    "manager's for 'SUV', and the SUV colour map's ScalarOpacityFunction)");
+  this->check(panel->opacityFunctionProxy(pqDualVisibilityPanel::CT) == ctPWF &&
+      manager->GetOpacityTransferFunction("HU", pxm) == ctPWF,
+    "the CT editor edits the display's ScalarOpacityFunction (the one for 'HU')");
+  pqTransferFunctionWidget* editor = panel->editor(pqDualVisibilityPanel::PET);
+  this->check(editor->piecewiseFunction() == petPWF->GetClientSideObject(),
+    "the PET widget edits that proxy's own vtkPiecewiseFunction");
+
+  // A render, then the histograms behind the curves.
+  int updates = panel->histogramUpdates();
+  view->forceRender();
+  this->check(this->waitFor([&]() { return panel->histogramUpdates() > updates; }, 30000),
+    "the panel fetched the histograms after the render");
+  vtkSmartPointer<vtkImageData> before = Capture(view);
+  updates = panel->histogramUpdates();
+  view->forceRender();
+  this->waitFor([&]() { return panel->histogramUpdates() > updates; }, 30000);
+  const std::vector<double> barsBefore = Column(panel->barTable(pqDualVisibilityPanel::PET), 1);
+  const double petTotalBefore = panel->totalVisibility(pqDualVisibilityPanel::PET);
+  this->check(!barsBefore.empty() && petTotalBefore > 0,
+    QString("the PET histogram is drawn behind the PET curve (%1 bars, total %2)")
+      .arg(barsBefore.size())
+      .arg(petTotalBefore));
+  this->check(panel->barTable(pqDualVisibilityPanel::CT) != nullptr,
+    "the CT histogram is drawn behind the CT curve");
+
+  // Move the PET ramp's point at SUV 4 to SUV 3 through the panel's widget.
+  const std::vector<double> pointsBefore = Points(petPWF);
+  vtkIdType moved = -1;
+  for (vtkIdType i = 0; i < editor->numberOfControlPoints(); ++i)
+  {
+    if (4 * i < static_cast<vtkIdType>(pointsBefore.size()) && pointsBefore[4 * i] == 4.0)
+    {
+      moved = i;
+    }
+  }
+  this->check(moved > 0, "the PET preset has a control point at SUV 4: " + Join(pointsBefore));
+  pqUndoStack* undo = pqApplicationCore::instance()->getUndoStack();
+  auto* pwf = vtkPiecewiseFunction::SafeDownCast(petPWF->GetClientSideObject());
+  const double opacityBefore = pwf ? pwf->GetValue(3.5) : -1.0;
+  updates = panel->histogramUpdates();
+  editor->setCurrentPoint(moved);
+  editor->setCurrentPointPosition(3.0);
+  const std::vector<double> pointsAfter = Points(petPWF);
+  this->check(pointsAfter != pointsBefore && pointsAfter.size() == pointsBefore.size() &&
+      pointsAfter[4 * moved] == 3.0,
+    "the PET opacity function's Points changed: " + Join(pointsAfter));
+  this->check(pwf && pwf->GetValue(3.5) > opacityBefore,
+    QString("the rendered PET opacity at SUV 3.5 rose (%1 -> %2)")
+      .arg(opacityBefore)
+      .arg(pwf ? pwf->GetValue(3.5) : -1));
+  this->check(undo && undo->canUndo() && undo->undoLabel().contains("PET opacity"),
+    "the edit is on the undo stack: " + (undo ? undo->undoLabel() : QString()));
+
+  // The panel's edit renders; the PET histogram behind the curve follows.
+  this->check(this->waitFor([&]() { return panel->histogramUpdates() > updates; }, 30000),
+    "the edit rendered the view and the panel fetched the histograms again");
+  view->forceRender();
+  updates = panel->histogramUpdates();
+  this->waitFor([&]() { return panel->histogramUpdates() > updates; }, 30000);
+  const std::vector<double> barsAfter = Column(panel->barTable(pqDualVisibilityPanel::PET), 1);
+  const double petTotalAfter = panel->totalVisibility(pqDualVisibilityPanel::PET);
+  this->check(barsAfter.size() == barsBefore.size() && barsAfter != barsBefore,
+    "the panel's PET histogram changed");
+  this->check(petTotalAfter > petTotalBefore,
+    QString("more PET is visible with the lower threshold (total %1 -> %2)")
+      .arg(petTotalBefore)
+      .arg(petTotalAfter));
+  vtkSmartPointer<vtkImageData> after = Capture(view);
+  this->check(before && after && !SameImage(before, after), "the render changed");
+
+  // A PET range picked in the spin boxes: the readout is the table's sum over that range.
+  updates = panel->histogramUpdates();
+  view->forceRender();
+  this->waitFor([&]() { return panel->histogramUpdates() > updates; }, 30000);
+  auto* low = panel->findChild<QDoubleSpinBox*>("PETRangeLow");
+  auto* high = panel->findChild<QDoubleSpinBox*>("PETRangeHigh");
+  auto* readout = panel->findChild<QLabel*>("PETRangeReadout");
+  if (this->check(low && high && readout, "the panel has the PET range spin boxes and readout"))
+  {
+    low->setValue(2.5);
+    high->setValue(9.0);
+    QCoreApplication::processEvents();
+    // The representation's own table (client side = server side in builtin mode).
+    auto* composite = vtkCompositeRepresentation::SafeDownCast(display->GetClientSideObject());
+    auto* representation = vtkDualVisibilityVolumeRepresentation::SafeDownCast(
+      composite ? composite->GetActiveRepresentation() : nullptr);
+    vtkTable* table = representation ? representation->GetHistogramTable() : nullptr;
+    auto* values = table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET value")) : nullptr;
+    auto* visibility =
+      table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET visibility")) : nullptr;
+    double inRange = 0.0, total = 0.0;
+    for (vtkIdType r = 0; values && visibility && r < values->GetNumberOfTuples(); ++r)
+    {
+      total += visibility->GetComponent(r, 0);
+      const double x = values->GetComponent(r, 0);
+      inRange += (x >= 2.5 && x <= 9.0) ? visibility->GetComponent(r, 0) : 0.0;
+    }
+    this->check(values && visibility && inRange > 0,
+      QString("the representation's table has PET visibility in SUV 2.5-9 (%1)").arg(inRange));
+    this->check(std::abs(panel->rangeVisibility() - inRange) <= 1e-9 * std::max(1.0, inRange),
+      QString("the readout %1 equals the table's sum over SUV 2.5-9, %2")
+        .arg(panel->rangeVisibility(), 0, 'g', 12)
+        .arg(inRange, 0, 'g', 12));
+    this->check(total > 0 && std::abs(panel->rangeShare() - inRange / total) <= 1e-6,
+      QString("the share %1 equals sum / PET total %2").arg(panel->rangeShare()).arg(inRange / total));
+    this->check(readout->text().contains(QString::number(inRange, 'g', 6)),
+      "the readout shows it: " + readout->text());
+  }
+
+  // Screenshots: the panel, and the main window with the render view beside it.
+  QCoreApplication::processEvents();
+  QThread::msleep(500);
+  QCoreApplication::processEvents();
+  panel->grab().save(QDir(this->Output).filePath("dual_visibility_panel.png"));
+  if (QWidget* window = panel->window())
+  {
+    window->grab().save(QDir(this->Output).filePath("dual_visibility_gui.png"));
+  }
+
+  // Undo takes the edit back (also in the panel's widget), redo brings it again.
+  if (undo && undo->canUndo())
+  {
+    undo->undo();
+    QCoreApplication::processEvents();
+    this->check(Points(petPWF) == pointsBefore, "Edit > Undo restored the PET opacity points");
+    this->check(pwf && pwf->GetSize() * 4 == static_cast<int>(pointsBefore.size()) &&
+        pwf->GetValue(3.5) == opacityBefore,
+      QString("... and the function the widget and the renderer use (%1 at SUV 3.5)")
+        .arg(pwf ? pwf->GetValue(3.5) : -1));
+    undo->redo();
+    QCoreApplication::processEvents();
+    this->check(Points(petPWF) == pointsAfter, "Edit > Redo brought the edit back");
+  }
+
+  // With the mouse: drag the PET point at SUV 10 (opacity 0.8) down in the editor's chart.
+  // The chart spans the function's range (x) and 0 to 1 (y) inside an 8-pixel border.
+  auto* chart = editor->findChild<QVTKOpenGLNativeWidget*>("1QVTKWidget0");
+  const std::vector<double> pointsBeforeDrag = Points(petPWF);
+  vtkIdType dragged = -1;
+  for (std::size_t i = 0; 4 * i < pointsBeforeDrag.size(); ++i)
+  {
+    dragged = pointsBeforeDrag[4 * i] == 10.0 ? static_cast<vtkIdType>(i) : dragged;
+  }
+  if (this->check(chart && pwf && dragged > 0, "the PET editor's chart widget and its SUV 10 point"))
+  {
+    // The x axis is the colour map's range where the editor has one (PET: 0 to 20 SUV).
+    double range[2];
+    pwf->GetRange(range);
+    if (vtkScalarsToColors* stc = editor->scalarsToColors())
+    {
+      range[0] = stc->GetRange()[0];
+      range[1] = stc->GetRange()[1];
+    }
+    const double border = 8.0;
+    const int* size = chart->renderWindow()->GetSize();
+    const double ratio = chart->devicePixelRatioF();
+    this->Log << QString("chart widget %1 x %2, render window %3 x %4, pixel ratio %5")
+                   .arg(chart->width())
+                   .arg(chart->height())
+                   .arg(size[0])
+                   .arg(size[1])
+                   .arg(ratio);
+    auto toPixel = [&](double x, double y) {
+      const double px = border + (x - range[0]) / (range[1] - range[0]) * (size[0] - 2 * border);
+      const double py = size[1] - border - y * (size[1] - 2 * border);
+      return QPoint(static_cast<int>(std::lround(px / ratio)), static_cast<int>(std::lround(py / ratio)));
+    };
+    const QPoint from = toPixel(10.0, 0.8);
+    const QPoint to = toPixel(10.0, 0.4);
+    auto send = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
+      QMouseEvent event(type, at, chart->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
+      QCoreApplication::sendEvent(chart, &event);
+      QCoreApplication::processEvents();
+    };
+    send(QEvent::MouseMove, from, Qt::NoButton);
+    send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+    for (int step = 1; step <= 5; ++step)
+    {
+      send(QEvent::MouseMove, from + (to - from) * step / 5, Qt::LeftButton);
+    }
+    send(QEvent::MouseButtonRelease, to, Qt::NoButton);
+    const std::vector<double> pointsAfterDrag = Points(petPWF);
+    const double y = pointsAfterDrag.size() == pointsBeforeDrag.size() &&
+        pointsAfterDrag[4 * dragged] == 10.0
+      ? pointsAfterDrag[4 * dragged + 1]
+      : -1.0;
+    this->check(y > 0.3 && y < 0.5,
+      QString("the mouse drag set the SUV 10 point's opacity to about 0.4 in the proxy (%1): %2")
+        .arg(y)
+        .arg(Join(pointsAfterDrag)));
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::finish()
+{
+  this->Log << QString("%1 failure(s)").arg(this->Failures);
+  QFile file(QDir(this->Output).filePath("panel_test.log"));
+  if (file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+  {
+    QTextStream(&file) << this->Log.join('\n') << '\n';
+  }
+  const int code = this->Failures ? 1 : 0;
+  QTimer::singleShot(0, qApp, [code]() { QCoreApplication::exit(code); });
+}

@@ -1,0 +1,71 @@
+"""The "Dual Visibility" dock panel in the real ParaView GUI under Xvfb, driven from inside the
+application. pvpython saves a state (the phantom CT shown as Dual Visibility Volume with its
+PET); `paraview --state` opens it with the plugin on PV_PLUGIN_PATH and
+DUALVISIBILITY_PANEL_TEST set, which makes the plugin's pqDualVisibilityPanelTest
+(Plugin/Panel) select the display, show the panel, move a PET opacity control point in the
+panel's pqTransferFunctionWidget, pick a PET range in its spin boxes, undo and redo. It asserts
+that the PET opacity function changed, that it is the proxy the Color Map Editor edits, that
+the panel's PET histogram and the render changed, and that the range readout equals the
+representation table's sum over that range; it writes panel_test.log and screenshots, then
+quits ParaView. This script fails on any FAILED line, a missing log or screenshot, or a hang."""
+import os
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+
+from paraview import simple
+
+from dualvisibility import pv
+import dualvis_pvtest as t
+
+pv.load_plugin()
+phantom = t.phantom_pipeline()
+layout = simple.CreateLayout("Dual Visibility")
+view = simple.CreateRenderView()
+simple.AssignViewToLayout(view=view, layout=layout, hint=0)
+view.OrientationAxesVisibility = 0
+display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
+t.front_camera(view)
+simple.Render(view)
+output = os.path.join(t.OUTPUT, "panel_gui")
+shutil.rmtree(output, ignore_errors=True)
+os.makedirs(output)
+state = os.path.join(output, "panel_gui.pvsm")
+simple.SaveState(state)
+
+env = dict(os.environ)
+env["PV_PLUGIN_PATH"] = os.path.dirname(pv.plugin_path())
+env["DUALVISIBILITY_PANEL_TEST"] = output
+# A fresh settings folder without the modal welcome dialog, which would block the state load.
+config = os.path.join(output, "config")
+os.makedirs(os.path.join(config, "ParaView"), exist_ok=True)
+with open(os.path.join(config, "ParaView", "ParaView-UserSettings.json"), "w") as f:
+    f.write('{ "settings" : { "GeneralSettings" : { "ShowWelcomeDialog" : 0 } } }')
+with open(os.path.join(config, "ParaView", "ParaView5.11.0.ini"), "w") as f:
+    f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
+env["XDG_CONFIG_HOME"] = config
+gui = subprocess.Popen([shutil.which("paraview") or "paraview", "--state=" + state], env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+try:
+    out, _ = gui.communicate(timeout=400)
+except subprocess.TimeoutExpired:
+    gui.kill()
+    out, _ = gui.communicate()
+    t.check(False, "ParaView did not finish the panel test within 400 s")
+print((out or "")[-3000:])
+
+log = os.path.join(output, "panel_test.log")
+if t.check(os.path.exists(log), "no panel_test.log: the panel test did not run"):
+    with open(log) as f:
+        lines = f.read().splitlines()
+    print("\n".join(lines))
+    for line in lines:
+        t.check(not line.startswith("FAILED"), line)
+    t.check(lines and lines[-1] == "0 failure(s)", "the panel test did not finish")
+t.check(gui.returncode == 0, "paraview exited with %s" % gui.returncode)
+for shot in ("dual_visibility_panel.png", "dual_visibility_gui.png"):
+    path = os.path.join(output, shot)
+    t.check(os.path.exists(path) and os.path.getsize(path) > 10000, "no screenshot " + path)
+t.finish("test_panel_gui")
