@@ -12,16 +12,16 @@
 #include <vtkNew.h>
 #include <vtkOpenGLGPUVolumeRayCastMapper.h>
 #include <vtkOpenGLRenderPass.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLVolumeLookupTables.h>
 #include <vtkOpenGLVolumeOpacityTable.h>
-#include <vtkVolumeInputHelper.h>
-#include <vtkVolumeTexture.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkSMPTools.h>
 #include <vtkUniforms.h>
 #include <vtkVolume.h>
+#include <vtkVolumeInputHelper.h>
 #include <vtkVolumeProperty.h>
+#include <vtkVolumeTexture.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
@@ -164,18 +164,23 @@ void ScalarBlockTable::Build(const int dims[3], vtkDataArray* scalars)
   this->Min.assign(n, 0.0);
   this->Max.assign(n, 0.0);
   std::vector<char> finite(this->Blocks[2], 1);
-  vtkSMPTools::For(0, this->Blocks[2], [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType bz = begin; bz < end; ++bz)
+  // Once, before the threads: GetVoidPointer may make a copy of a non-contiguous array.
+  const int type = scalars->GetDataType();
+  const void* values = scalars->GetVoidPointer(0);
+  vtkSMPTools::For(0, this->Blocks[2],
+    [&](vtkIdType begin, vtkIdType end)
     {
-      bool ok = true;
-      switch (scalars->GetDataType())
+      for (vtkIdType bz = begin; bz < end; ++bz)
       {
-        vtkTemplateMacro(BlockMinMax(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), dims,
-          this->Blocks, static_cast<int>(bz), this->Min, this->Max, ok));
+        bool ok = true;
+        switch (type)
+        {
+          vtkTemplateMacro(BlockMinMax(static_cast<const VTK_TT*>(values), dims, this->Blocks,
+            static_cast<int>(bz), this->Min, this->Max, ok));
+        }
+        finite[bz] = ok ? 1 : 0;
       }
-      finite[bz] = ok ? 1 : 0;
-    }
-  });
+    });
   this->Finite = std::all_of(finite.begin(), finite.end(), [](char c) { return c != 0; });
 }
 
@@ -226,8 +231,7 @@ bool OpacityTableZeros::CanBeVisible(double low, double high) const
   const double sLow = std::max(-1.0, (low - this->Range[0]) / span - 1e-4);
   const double sHigh = std::min(2.0, (high - this->Range[0]) / span + 1e-4);
   const int last = this->Width - 1;
-  const int jLow =
-    std::clamp(static_cast<int>(std::floor(sLow * this->Width - 0.5)) - 2, 0, last);
+  const int jLow = std::clamp(static_cast<int>(std::floor(sLow * this->Width - 0.5)) - 2, 0, last);
   const int jHigh =
     std::clamp(static_cast<int>(std::floor(sHigh * this->Width - 0.5)) + 3, 0, last);
   return this->NonZeroBefore[jHigh + 1] - this->NonZeroBefore[jLow] > 0;
@@ -327,6 +331,7 @@ std::string EmptySpaceSkipping::Update(
   std::vector<double> signature;
   std::vector<std::array<double, 2>> ranges;
   bool rebuiltTables = false;
+  double buildSeconds = 0.0; // the tables rebuilt in this update, all inputs together
   this->BlockTableBytes = 0;
   for (std::size_t i = 0; i < inputs.size(); ++i)
   {
@@ -360,7 +365,8 @@ std::string EmptySpaceSkipping::Update(
       state.Scalars = in.Scalars;
       state.ScalarsTime = in.Scalars->GetMTime();
       state.ImageTime = in.Image->GetMTime();
-      this->BlockTableSeconds = Seconds(start);
+      buildSeconds += Seconds(start);
+      this->BlockTableSeconds = buildSeconds;
       rebuiltTables = true;
     }
     this->BlockTableBytes += state.Table.GetMemoryBytes();
@@ -559,50 +565,52 @@ void EmptySpaceSkipping::BuildUnionGrid(
 
   const int* D = this->CellDims;
   std::vector<char> occupied(static_cast<std::size_t>(D[0]) * D[1] * D[2], 0);
-  vtkSMPTools::For(0, D[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
-    for (vtkIdType z = zBegin; z < zEnd; ++z)
+  vtkSMPTools::For(0, D[2],
+    [&](vtkIdType zBegin, vtkIdType zEnd)
     {
-      for (int y = 0; y < D[1]; ++y)
+      for (vtkIdType z = zBegin; z < zEnd; ++z)
       {
-        for (int x = 0; x < D[0]; ++x)
+        for (int y = 0; y < D[1]; ++y)
         {
-          const double centre[3] = { origin[0] + (x + 0.5) * h[0], origin[1] + (y + 0.5) * h[1],
-            origin[2] + (z + 0.5) * h[2] };
-          bool any = false;
-          for (std::size_t i = 0; i < n && !any; ++i)
+          for (int x = 0; x < D[0]; ++x)
           {
-            // The cell in input i's point index space: its bounding box, half a point of
-            // margin, then the points a trilinear read there can touch (floor and floor + 1).
-            const std::array<double, 12>& m = worldToIndex[i];
-            const int* dims = this->States[i].Table.PointDims;
-            int first[3], last[3];
-            bool inside = true;
-            for (int r = 0; r < 3 && inside; ++r)
+            const double centre[3] = { origin[0] + (x + 0.5) * h[0], origin[1] + (y + 0.5) * h[1],
+              origin[2] + (z + 0.5) * h[2] };
+            bool any = false;
+            for (std::size_t i = 0; i < n && !any; ++i)
             {
-              const double c = m[4 * r] * centre[0] + m[4 * r + 1] * centre[1] +
-                m[4 * r + 2] * centre[2] + m[4 * r + 3];
-              const double e = 0.5 *
-                  (std::abs(m[4 * r]) * h[0] + std::abs(m[4 * r + 1]) * h[1] +
-                    std::abs(m[4 * r + 2]) * h[2]) +
-                0.5;
-              const double uLow = c - e, uHigh = c + e;
-              if (uHigh < 0.0 || uLow > dims[r] - 1.0)
+              // The cell in input i's point index space: its bounding box, half a point of
+              // margin, then the points a trilinear read there can touch (floor and floor + 1).
+              const std::array<double, 12>& m = worldToIndex[i];
+              const int* dims = this->States[i].Table.PointDims;
+              int first[3], last[3];
+              bool inside = true;
+              for (int r = 0; r < 3 && inside; ++r)
               {
-                inside = false; // outside input i's point bounds: it composites nothing here
-                break;
+                const double c = m[4 * r] * centre[0] + m[4 * r + 1] * centre[1] +
+                  m[4 * r + 2] * centre[2] + m[4 * r + 3];
+                const double e = 0.5 *
+                    (std::abs(m[4 * r]) * h[0] + std::abs(m[4 * r + 1]) * h[1] +
+                      std::abs(m[4 * r + 2]) * h[2]) +
+                  0.5;
+                const double uLow = c - e, uHigh = c + e;
+                if (uHigh < 0.0 || uLow > dims[r] - 1.0)
+                {
+                  inside = false; // outside input i's point bounds: it composites nothing here
+                  break;
+                }
+                const int pLow = std::max(0, static_cast<int>(std::floor(uLow)));
+                const int pHigh = std::min(dims[r] - 1, static_cast<int>(std::floor(uHigh)) + 1);
+                first[r] = pLow / ScalarBlockTable::BlockSize;
+                last[r] = pHigh / ScalarBlockTable::BlockSize;
               }
-              const int pLow = std::max(0, static_cast<int>(std::floor(uLow)));
-              const int pHigh = std::min(dims[r] - 1, static_cast<int>(std::floor(uHigh)) + 1);
-              first[r] = pLow / ScalarBlockTable::BlockSize;
-              last[r] = pHigh / ScalarBlockTable::BlockSize;
+              any = inside && sums[i].Count(first, last) > 0;
             }
-            any = inside && sums[i].Count(first, last) > 0;
+            occupied[x + D[0] * (y + static_cast<std::size_t>(D[1]) * z)] = any ? 1 : 0;
           }
-          occupied[x + D[0] * (y + static_cast<std::size_t>(D[1]) * z)] = any ? 1 : 0;
         }
       }
-    }
-  });
+    });
   this->Cells = occupied.size();
   PackCells(occupied, this->CellDims, this->Words, this->BoxMin, this->BoxMax, this->OccupiedCells);
 }
@@ -652,8 +660,8 @@ std::string EmptySpaceSkipping::Bind(
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer->Name);
   if (buffer->Words != this->Words.size() || buffer->UploadedVersion != this->Version)
   {
-    glBufferData(GL_SHADER_STORAGE_BUFFER, this->Words.size() * sizeof(GLuint),
-      this->Words.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, this->Words.size() * sizeof(GLuint), this->Words.data(),
+      GL_DYNAMIC_DRAW);
     buffer->Words = this->Words.size();
     buffer->UploadedVersion = this->Version;
   }
@@ -673,17 +681,21 @@ std::string EmptySpaceSkipping::Bind(
   return "";
 }
 
-void EmptySpaceSkipping::Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper)
+std::string EmptySpaceSkipping::Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper)
 {
+  std::string mismatch;
   if (this->Active)
   {
     // The occupancy replicated VTK's opacity tables (width and range): check what VTK drew.
-    for (std::size_t port = 0; port < this->States.size(); ++port)
+    for (std::size_t port = 0; port < this->States.size() && mismatch.empty(); ++port)
     {
       const auto it = mapper->AssembledInputs.find(static_cast<int>(port));
-      auto* table = it != mapper->AssembledInputs.end() && it->second.OpacityTables
-        ? it->second.OpacityTables->GetTable(0)
-        : nullptr;
+      if (it == mapper->AssembledInputs.end())
+      {
+        mismatch = "VTK drew no input " + std::to_string(port) + " that skipping assumed";
+        break;
+      }
+      auto* table = it->second.OpacityTables ? it->second.OpacityTables->GetTable(0) : nullptr;
       const InputState& state = this->States[port];
       const double* range = state.Zeros.GetRange();
       const bool sameRange = state.NativeRange ||
@@ -691,17 +703,21 @@ void EmptySpaceSkipping::Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper)
           it->second.Texture->ScalarRange[0][1] == range[1]);
       if (!table || table->GetTextureWidth() != state.Zeros.GetWidth() || !sameRange)
       {
-        this->Mismatch = "VTK's opacity table of input " + std::to_string(port) +
+        mismatch = "VTK's opacity table of input " + std::to_string(port) +
           " is not the one skipping assumed (width " +
           std::to_string(table ? table->GetTextureWidth() : -1) + ", assumed " +
           std::to_string(state.Zeros.GetWidth()) + (sameRange ? ")" : "; its range differs)");
       }
     }
+    if (!mismatch.empty())
+    {
+      this->Mismatch = mismatch;
+    }
     this->Active = false;
   }
   if (!this->Current)
   {
-    return;
+    return mismatch;
   }
   GLuint counters[CounterWords] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Current->Name);
@@ -714,6 +730,20 @@ void EmptySpaceSkipping::Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper)
     static_cast<std::uint64_t>(counters[2]) | (static_cast<std::uint64_t>(counters[3]) << 32);
   this->EmptyRays = counters[4];
   this->Current = nullptr;
+  return mismatch;
+}
+
+EmptySpaceSkipping::~EmptySpaceSkipping()
+{
+  for (WindowBuffer& buffer : this->Buffers)
+  {
+    if (buffer.Window && buffer.Name)
+    {
+      buffer.Window->PushContext();
+      glDeleteBuffers(1, &buffer.Name);
+      buffer.Window->PopContext();
+    }
+  }
 }
 
 void EmptySpaceSkipping::Release(vtkWindow* window)

@@ -73,7 +73,8 @@ public:
   bool CanBeVisible(double low, double high) const;
   int GetWidth() const { return this->Width; }
   const double* GetRange() const { return this->Range; }
-  static int VTKTableWidth(vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize);
+  static int VTKTableWidth(
+    vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize);
 
 private:
   int Width = 0;
@@ -95,6 +96,8 @@ class EmptySpaceSkipping
 {
 public:
   EmptySpaceSkipping() = default;
+  /// Deletes the occupancy buffers of the windows still alive.
+  ~EmptySpaceSkipping();
   EmptySpaceSkipping(const EmptySpaceSkipping&) = delete;
   EmptySpaceSkipping& operator=(const EmptySpaceSkipping&) = delete;
 
@@ -117,16 +120,17 @@ public:
   /// binding 1 with zeroed counters. Returns "" or the OpenGL error.
   std::string Bind(vtkOpenGLRenderWindow* window, vtkUniforms* uniforms, bool active);
   /// After the draw: reads the counters back (when bound) and unbinds; then checks that the
-  /// opacity tables VTK drew with are the ones the occupancy assumed (width and range): if
-  /// not, skipping stays off from the next render on and "" is no longer returned.
-  void Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper);
+  /// opacity tables VTK drew with are the ones the occupancy assumed (width and range). If
+  /// not, returns why: that render may have skipped visible samples (its histograms are not
+  /// to be trusted), and skipping stays off from the next render on. "" otherwise.
+  std::string Finish(vtkOpenGLGPUVolumeRayCastMapper* mapper);
   void Release(vtkWindow* window);
 
   ///@{ Figures of the last Update / render.
   std::uint64_t SkippedSteps = 0;  ///< ray steps skipped (no texture reads)
   std::uint64_t TakenSteps = 0;    ///< ray steps sampled
   std::uint64_t EmptyRays = 0;     ///< rays that found nothing visible at their start
-  double BlockTableSeconds = 0.0;  ///< last block-table build
+  double BlockTableSeconds = 0.0;  ///< last block-table build (all inputs rebuilt then)
   double OccupancySeconds = 0.0;   ///< last occupancy update (after a TF or matrix change)
   std::size_t BlockTableBytes = 0; ///< all inputs
   std::size_t OccupiedCells = 0;
@@ -168,8 +172,8 @@ private:
   int CellDims[3] = { 1, 1, 1 };
   double WorldToCell[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
   float BoxMin[3] = { 0, 0, 0 }, BoxMax[3] = { -1, -1, -1 }; ///< occupied cells, grown by one
-  std::vector<std::uint32_t> Words;                           ///< 4 counter words, then bits
-  std::size_t Version = 0;                                    ///< bumped when Words change
+  std::vector<std::uint32_t> Words;                          ///< 4 counter words, then bits
+  std::size_t Version = 0;                                   ///< bumped when Words change
   std::list<WindowBuffer> Buffers;
   WindowBuffer* Current = nullptr;
 };

@@ -75,6 +75,19 @@ std::string HistogramBuffer::ReadBack(std::vector<std::uint32_t>& words)
   return TakeGLErrors("reading the histogram buffer back");
 }
 
+HistogramBuffer::~HistogramBuffer()
+{
+  for (WindowBuffer& buffer : this->Buffers)
+  {
+    if (buffer.Window && buffer.Name)
+    {
+      buffer.Window->PushContext();
+      glDeleteBuffers(1, &buffer.Name);
+      buffer.Window->PopContext();
+    }
+  }
+}
+
 void HistogramBuffer::Release(vtkWindow* window)
 {
   for (auto it = this->Buffers.begin(); it != this->Buffers.end(); ++it)

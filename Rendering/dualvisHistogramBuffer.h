@@ -25,6 +25,8 @@ class HistogramBuffer
 {
 public:
   HistogramBuffer() = default;
+  /// Deletes the buffers of the windows still alive (a mapper deleted before its windows).
+  ~HistogramBuffer();
   HistogramBuffer(const HistogramBuffer&) = delete;
   HistogramBuffer& operator=(const HistogramBuffer&) = delete;
 

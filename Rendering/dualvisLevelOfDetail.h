@@ -97,7 +97,9 @@ std::string DescribeLevelOfDetail(const LevelOfDetailFrame& frame);
 /// (EndImageSample), so the shader cache's last bound program is not the ray caster; then the
 /// program named by UpdateShaderEvent (fired before the draw where VTK reuses its shader) is
 /// read, or, in a frame where VTK rebuilt the shader (no event), the last ray-cast source read
-/// since our hooks were installed.
+/// since our hooks were installed. That happens on the first coarse frame after a full one, so
+/// it cannot be refused; a rebuild of VTK's own (other features) checked against the earlier
+/// text is the one frame this check can miss.
 class RayCastShaderSource
 {
 public:

@@ -65,12 +65,12 @@ struct vtkDualVisibilityVolumeMapper::Internals
   vtkNew<vtkTable> Table;
   double Totals[MaximumInputs] = { 0.0, 0.0 };
   dualvis::HistogramBuffer Buffer;
-  dualvis::LevelOfDetailController LevelOfDetail; // image sample distance per render (issue 9)
-  dualvis::LevelOfDetailFrame Frame;              // what the render being drawn uses
-  dualvis::RayCastShaderSource RayCastSource;     // for the hook check (also with ISD != 1)
-  dualvis::EmptySpaceSkipping Skipping; // occupancy, tables and their buffer (issue 9)
-  vtkWeakPointer<vtkShaderProperty> HookedProperty;   // where our shader code is installed
-  dualvis::ShaderHookLayout HookedLayout;             // what it is installed for
+  dualvis::LevelOfDetailController LevelOfDetail;   // image sample distance per render (issue 9)
+  dualvis::LevelOfDetailFrame Frame;                // what the render being drawn uses
+  dualvis::RayCastShaderSource RayCastSource;       // for the hook check (also with ISD != 1)
+  dualvis::EmptySpaceSkipping Skipping;             // occupancy, tables and their buffer (issue 9)
+  vtkWeakPointer<vtkShaderProperty> HookedProperty; // where our shader code is installed
+  dualvis::ShaderHookLayout HookedLayout;           // what it is installed for
   std::vector<dualvis::ModalityHistogram> Modalities; // binning of the render being drawn
   bool ReachedGPURender = false;
   std::string InputProblem;     // found before VTK's own checks, for a render VTK refuses
@@ -730,10 +730,10 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     internal.RayCastSource.BeginFrame();
     this->Superclass::GPURender(ren, vol);
   }
-  if (layout.Skipping)
-  {
-    internal.Skipping.Finish(this);
-  }
+  // A render whose skipping assumed other opacity tables than VTK drew with may have skipped
+  // visible samples: its histograms are invalid (and skipping stays off from now on).
+  const std::string skippingProblem =
+    layout.Skipping ? internal.Skipping.Finish(this) : std::string();
 
   // --- Did every hook land in the shader VTK compiled? --------------------------------------
   std::string hookProblem;
@@ -759,7 +759,7 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // --- Read back -----------------------------------------------------------------------------
   if (reason.empty())
   {
-    reason = hookProblem;
+    reason = hookProblem.empty() ? skippingProblem : hookProblem;
   }
   if (prepared)
   {

@@ -126,7 +126,8 @@ public:
   vtkTypeUInt64 GetLastSkippedSteps();
   vtkTypeUInt64 GetLastTakenSteps();
   vtkTypeUInt64 GetLastEmptyRays();
-  /// Seconds of the last block-table build and of the last occupancy update; table bytes.
+  /// Seconds of the last block-table build (all inputs rebuilt in that render, together) and
+  /// of the last occupancy update; table bytes (all inputs).
   double GetLastBlockTableSeconds();
   double GetLastOccupancySeconds();
   vtkIdType GetBlockTableBytes();

@@ -140,8 +140,8 @@ TEST(LevelOfDetail, ScaleIsPixelsPerRayCast)
   {
     scene.Mapper->SetImageSampleDistance(k);
     scene.Render();
-    ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << k << ": "
-                                                    << scene.Mapper->GetInvalidReason();
+    ASSERT_TRUE(scene.Mapper->GetHistogramsValid())
+      << k << ": " << scene.Mapper->GetInvalidReason();
     vtkTable* table = scene.Mapper->GetHistogramTable();
     const double expected = ExpectedPixelsPerRay(w, h, k);
     EXPECT_EQ(FieldNumber(table, "Approximate"), 1.0) << k;
@@ -149,8 +149,8 @@ TEST(LevelOfDetail, ScaleIsPixelsPerRayCast)
     EXPECT_NEAR(FieldNumber(table, "PixelsPerRay"), expected, 1e-12) << k;
     EXPECT_NEAR(scene.Mapper->GetLastPixelsPerRay(), expected, 1e-12) << k;
     const double total = scene.Mapper->GetTotalVisibility(0);
-    std::cout << "k " << k << ": pixels per ray " << expected << " (k^2 " << k * k
-              << "), total " << total << " against " << full << "\n";
+    std::cout << "k " << k << ": pixels per ray " << expected << " (k^2 " << k * k << "), total "
+              << total << " against " << full << "\n";
     EXPECT_NEAR(total, full, 2e-4 * full) << "k " << k;
     EXPECT_NEAR(FieldNumber(table, "CT total visibility"), total, 1e-9 * total) << k;
     EXPECT_NEAR(ColumnSum(table, "CT visibility"), total, 1e-6 * total) << k;
@@ -178,8 +178,8 @@ TEST(LevelOfDetail, CoarseImageSampleDistanceIsApproximateThenExactAgain)
   {
     scene.Mapper->SetImageSampleDistance(k);
     scene.Render();
-    ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << k << ": "
-                                                    << scene.Mapper->GetInvalidReason();
+    ASSERT_TRUE(scene.Mapper->GetHistogramsValid())
+      << k << ": " << scene.Mapper->GetInvalidReason();
     vtkTable* table = scene.Mapper->GetHistogramTable();
     EXPECT_EQ(FieldNumber(table, "Approximate"), 1.0) << k;
     EXPECT_TRUE(scene.Mapper->GetLastRenderApproximate()) << k;
@@ -191,8 +191,8 @@ TEST(LevelOfDetail, CoarseImageSampleDistanceIsApproximateThenExactAgain)
       const std::string name = scene.Mapper->GetModalityName(m);
       const double total = scene.Mapper->GetTotalVisibility(m);
       const double l1 = FractionL1(table, still, name);
-      std::cout << "k " << k << ": " << name << " total " << total << " still "
-                << stillTotals[m] << " (" << 100.0 * (total - stillTotals[m]) / stillTotals[m]
+      std::cout << "k " << k << ": " << name << " total " << total << " still " << stillTotals[m]
+                << " (" << 100.0 * (total - stillTotals[m]) / stillTotals[m]
                 << " %), L1 of fractions " << l1 << "\n";
       EXPECT_NEAR(total, stillTotals[m], 0.03 * stillTotals[m]) << k << " " << name;
       EXPECT_LT(l1, 0.05) << k << " " << name;
@@ -213,7 +213,7 @@ TEST(LevelOfDetail, CoarseImageSampleDistanceIsApproximateThenExactAgain)
     "fresh against still after coarse");
 }
 
-// AutoAdjustSampleDistances: a window asking for 1000 frames per second coarsens (and flags)
+// AutoAdjustSampleDistances: a window asking for a million frames per second coarsens (flags)
 // the render, within Minimum/MaximumImageSampleDistance; a still rate renders exactly, with
 // SampleDistance as set (VTK's own adjustment would replace it); off, nothing coarsens.
 TEST(LevelOfDetail, AutoAdjustCoarsensInteractiveRendersOnly)
@@ -240,22 +240,22 @@ TEST(LevelOfDetail, AutoAdjustCoarsensInteractiveRendersOnly)
   }
   ExpectSameTables(scene.Mapper->GetHistogramTable(), exact, "still with AutoAdjust on");
 
-  scene.Window->SetDesiredUpdateRate(1000.0);
+  // A million frames per second: a microsecond, which no full-resolution frame meets.
+  scene.Window->SetDesiredUpdateRate(1.0e6);
   for (int i = 0; i < 3; ++i)
   {
     scene.Render();
     ASSERT_TRUE(scene.Mapper->GetHistogramsValid()) << scene.Mapper->GetInvalidReason();
     vtkTable* table = scene.Mapper->GetHistogramTable();
     const double k = scene.Mapper->GetLastImageSampleDistance();
-    std::cout << "interactive frame " << i << ": " << FieldString(table, "LevelOfDetail")
-              << "\n";
-    EXPECT_GT(k, 1.0) << "1 ms per frame is not reachable at full resolution";
+    std::cout << "interactive frame " << i << ": " << FieldString(table, "LevelOfDetail") << "\n";
+    EXPECT_GT(k, 1.0) << "1 microsecond per frame is not reachable at full resolution";
     EXPECT_LE(k, 4.0);
     EXPECT_EQ(FieldNumber(table, "Approximate"), 1.0);
     EXPECT_EQ(FieldNumber(table, "Interactive"), 1.0);
     EXPECT_EQ(FieldNumber(table, "ImageSampleDistance"), k);
-    EXPECT_NEAR(FieldNumber(table, "PixelsPerRay"),
-      ExpectedPixelsPerRay(w, h, static_cast<float>(k)), 1e-12);
+    EXPECT_NEAR(
+      FieldNumber(table, "PixelsPerRay"), ExpectedPixelsPerRay(w, h, static_cast<float>(k)), 1e-12);
     EXPECT_EQ(scene.Mapper->GetImageSampleDistance(), 1.0f) << "the setting is kept";
     EXPECT_EQ(scene.Mapper->GetSampleDistance(), 4.0f);
     EXPECT_TRUE(scene.Mapper->GetAutoAdjustSampleDistances());

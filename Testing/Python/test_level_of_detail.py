@@ -30,7 +30,7 @@ t.front_camera(view)
 source = pv.histogram_source(display, view)
 charts = pv.show_histogram_charts(display)
 mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
-t.check(mapper.GetAutoAdjustSampleDistances() == 1, "the representation leaves AutoAdjust off")
+t.check(mapper.GetAutoAdjustSampleDistances() == 1, "the representation does not turn AutoAdjust on")
 
 still_table = pv.histogram_table(display, view)
 t.check(t.reason_of(still_table) == "", "still frame invalid: " + t.reason_of(still_table))
