@@ -128,6 +128,27 @@
                          number_of_elements="1">
         <IntRangeDomain min="1" max="65536" name="range" />
       </IntVectorProperty>
+      <DoubleVectorProperty command="SetCTHistogramRange" default_values="0 0"
+                            name="CTHistogramRange" number_of_elements="2">
+        <Documentation>The CT histogram's value range (HU): its bins span it, and values
+          outside fall into the first or last bin. An empty range (the minimum not below the
+          maximum, as the default 0 0) is the CT's finite data range.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetPETHistogramRange" default_values="0 0"
+                            name="PETHistogramRange" number_of_elements="2">
+        <Documentation>The PET histogram's value range (SUV), e.g. 0 to 15 so that a tumour
+          at SUV 2 to 8 gets more than a few bins beside a bladder at 60. Empty (the default
+          0 0): the PET's finite data range.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty command="SetCTName" default_values="CT" name="CTName"
+                            number_of_elements="1">
+        <Documentation>Name of the first modality in the table's columns ("CT value",
+          "CT visibility", ...).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty command="SetPETName" default_values="PET" name="PETName"
+                            number_of_elements="1">
+        <Documentation>Name of the second modality in the table's columns.</Documentation>
+      </StringVectorProperty>
 
       <!-- ROI cuboid: restricts counting only. The box is the CT's bounds, scaled, rotated and
            moved, as ParaView's box widget edits them. -->
@@ -207,6 +228,10 @@
           <PropertyGroup label="Dual Visibility: Rays and Histograms">
             <Property name="SampleDistance" />
             <Property name="NumberOfBins" />
+            <Property name="CTHistogramRange" panel_visibility="advanced" />
+            <Property name="PETHistogramRange" panel_visibility="advanced" />
+            <Property name="CTName" panel_visibility="advanced" />
+            <Property name="PETName" panel_visibility="advanced" />
             <Property name="UseROI" />
             <Property name="ShowROIOutline" />
             <Property name="UseClipPlane1" />

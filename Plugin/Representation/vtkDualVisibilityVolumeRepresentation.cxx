@@ -248,6 +248,28 @@ void vtkDualVisibilityVolumeRepresentation::SetNumberOfBins(int bins)
   this->Mapper->SetNumberOfBins(bins);
 }
 
+void vtkDualVisibilityVolumeRepresentation::SetHistogramRange(int port, double low, double high)
+{
+  if (low < high)
+  {
+    this->Mapper->SetHistogramRange(port, low, high);
+  }
+  else
+  {
+    this->Mapper->SetAutomaticHistogramRange(port, true);
+  }
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetCTName(const char* name)
+{
+  this->Mapper->SetModalityName(0, name);
+}
+
+void vtkDualVisibilityVolumeRepresentation::SetPETName(const char* name)
+{
+  this->Mapper->SetModalityName(1, name);
+}
+
 void vtkDualVisibilityVolumeRepresentation::SetUseClipPlane1(bool use)
 {
   this->UseClipPlanes[0] = use;

@@ -96,6 +96,13 @@ public:
   vtkSetMacro(SampleDistance, double);
   vtkGetMacro(SampleDistance, double);
   void SetNumberOfBins(int bins);
+  /// Histogram value ranges of the CT and the PET; an empty range (low >= high, as 0 0) is the
+  /// input's finite data range (the mapper's automatic range).
+  void SetCTHistogramRange(double low, double high) { this->SetHistogramRange(0, low, high); }
+  void SetPETHistogramRange(double low, double high) { this->SetHistogramRange(1, low, high); }
+  /// Modality names in the table's columns (default "CT" and "PET").
+  void SetCTName(const char* name);
+  void SetPETName(const char* name);
   ///@}
 
   ///@{
@@ -140,6 +147,7 @@ protected:
   bool RemoveFromView(vtkView* view) override;
 
   void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet);
+  void SetHistogramRange(int port, double low, double high);
 
   ///@{
   /// Publishing: the mapper counted (HistogramsUpdatedEvent); the view's renderer started and
