@@ -7,10 +7,10 @@
 #include "dualvis/VisibilityMath.h"
 #include "dualvis/VisibilityRayCaster.h"
 #include "dualvisHistogramTable.h"
-#include "dualvisTransferFunctionCheck.h"
 #include "dualvisImageGrid.h"
 #include "dualvisParallel.h"
 #include "dualvisPipeline.h"
+#include "dualvisTransferFunctionCheck.h"
 
 #include <vtkArrayDispatch.h>
 #include <vtkCamera.h>

@@ -141,8 +141,8 @@ void ApplyLevelOfDetail(const LevelOfDetailFrame& frame, const std::vector<std::
   {
     for (std::size_t m = 0; m < names.size(); ++m)
     {
-      if (auto* column =
-            vtkDoubleArray::SafeDownCast(table->GetColumnByName(VisibilityColumn(names[m]).c_str())))
+      if (auto* column = vtkDoubleArray::SafeDownCast(
+            table->GetColumnByName(VisibilityColumn(names[m]).c_str())))
       {
         for (vtkIdType b = 0; b < column->GetNumberOfValues(); ++b)
         {

@@ -51,10 +51,10 @@ struct LevelOfDetailFrame
 /// What the mapper knows before a render.
 struct LevelOfDetailRequest
 {
-  bool AutoAdjust = false;             // the mapper's AutoAdjustSampleDistances
-  bool Interactive = false;            // the window's DesiredUpdateRate >= InteractiveUpdateRate
-  double AllocatedSeconds = 0.0;       // vtkProp::GetAllocatedRenderTime()
-  float ImageSampleDistance = 1.f;     // as set: used as is on still renders
+  bool AutoAdjust = false;         // the mapper's AutoAdjustSampleDistances
+  bool Interactive = false;        // the window's DesiredUpdateRate >= InteractiveUpdateRate
+  double AllocatedSeconds = 0.0;   // vtkProp::GetAllocatedRenderTime()
+  float ImageSampleDistance = 1.f; // as set: used as is on still renders
   float MinimumImageSampleDistance = 1.f;
   float MaximumImageSampleDistance = 10.f;
   int Pixels[2] = { 0, 0 };

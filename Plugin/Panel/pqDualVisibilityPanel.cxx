@@ -66,8 +66,7 @@ bool IsDualDisplay(vtkSMProxy* proxy)
 
 vtkDataArray* Column(vtkTable* table, const QString& name)
 {
-  return table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name.toUtf8().data()))
-               : nullptr;
+  return table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name.toUtf8().data())) : nullptr;
 }
 
 QString Number(double value)
@@ -523,14 +522,16 @@ void pqDualVisibilityPanel::updateReadouts()
   if (this->Table && !valid)
   {
     vtkAbstractArray* why = this->Table->GetFieldData()->GetAbstractArray("InvalidReason");
-    reason = why && why->GetNumberOfValues() > 0 ? QString::fromStdString(why->GetVariantValue(0).ToString())
-                                                 : tr("no histograms yet");
+    reason = why && why->GetNumberOfValues() > 0
+      ? QString::fromStdString(why->GetVariantValue(0).ToString())
+      : tr("no histograms yet");
   }
   for (Editor& e : this->Editors)
   {
     e.Total->setText(!e.OpacityProxy ? QString()
-        : valid ? tr("Total visibility: %1").arg(Number(e.TotalVisibility))
-                : tr("Histograms invalid: %1").arg(reason.isEmpty() ? tr("not rendered yet") : reason));
+        : valid
+        ? tr("Total visibility: %1").arg(Number(e.TotalVisibility))
+        : tr("Histograms invalid: %1").arg(reason.isEmpty() ? tr("not rendered yet") : reason));
   }
 
   const Editor& pet = this->Editors[PET];
@@ -554,10 +555,10 @@ void pqDualVisibilityPanel::updateReadouts()
     }
   }
   this->RangeShare = pet.TotalVisibility > 0.0 ? this->RangeVisibility / pet.TotalVisibility : 0.0;
-  this->RangeReadout->setText(tr("%1 %2 to %3 %4: visibility %5, %6 % of the %1 total")
-                                .arg(pet.Name, Number(low), Number(high), Units[PET],
-                                  Number(this->RangeVisibility),
-                                  QString::number(100.0 * this->RangeShare, 'f', 2)));
+  this->RangeReadout->setText(
+    tr("%1 %2 to %3 %4: visibility %5, %6 % of the %1 total")
+      .arg(pet.Name, Number(low), Number(high), Units[PET], Number(this->RangeVisibility),
+        QString::number(100.0 * this->RangeShare, 'f', 2)));
 }
 
 //-----------------------------------------------------------------------------

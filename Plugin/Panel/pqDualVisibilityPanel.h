@@ -55,8 +55,8 @@ class pqDualVisibilityPanel : public QDockWidget
   typedef QDockWidget Superclass;
 
 public:
-  pqDualVisibilityPanel(const QString& title, QWidget* parent = nullptr,
-    Qt::WindowFlags flags = Qt::WindowFlags());
+  pqDualVisibilityPanel(
+    const QString& title, QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
   pqDualVisibilityPanel(QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
   ~pqDualVisibilityPanel() override;
 

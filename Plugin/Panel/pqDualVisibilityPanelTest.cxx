@@ -15,22 +15,22 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCompositeRepresentation.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkDataArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPVXMLElement.h>
 #include <vtkPiecewiseFunction.h>
-#include <vtkSMProxyLocator.h>
 #include <vtkPointData.h>
-#include <vtkScalarsToColors.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
+#include <vtkSMProxyLocator.h>
 #include <vtkSMSessionProxyManager.h>
 #include <vtkSMTransferFunctionManager.h>
 #include <vtkSMViewProxy.h>
+#include <vtkScalarsToColors.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
-#include <vtkNew.h>
 
 #include <QCoreApplication>
 #include <QDir>
@@ -38,8 +38,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
-#include <QMouseEvent>
 #include <QMainWindow>
+#include <QMouseEvent>
 #include <QTextStream>
 #include <QThread>
 #include <QTimer>
@@ -208,8 +208,8 @@ void pqDualVisibilityPanelTest::run()
     "the PET editor edits the display's PETScalarOpacityFunction");
   this->check(panel->colorMapProxy(pqDualVisibilityPanel::PET) == petLUT,
     "the PET editor shows the display's PETLookupTable");
-  this->check(manager->GetOpacityTransferFunction("SUV", pxm) == petPWF &&
-      petLUT && vtkSMPropertyHelper(petLUT, "ScalarOpacityFunction").GetAsProxy() == petPWF,
+  this->check(manager->GetOpacityTransferFunction("SUV", pxm) == petPWF && petLUT &&
+      vtkSMPropertyHelper(petLUT, "ScalarOpacityFunction").GetAsProxy() == petPWF,
     "it is the SUV opacity function the Color Map Editor edits (the transfer-function "
     "manager's for 'SUV', and the SUV colour map's ScalarOpacityFunction)");
   this->check(panel->opacityFunctionProxy(pqDualVisibilityPanel::CT) == ctPWF &&
@@ -299,7 +299,8 @@ void pqDualVisibilityPanelTest::run()
     auto* representation = vtkDualVisibilityVolumeRepresentation::SafeDownCast(
       composite ? composite->GetActiveRepresentation() : nullptr);
     vtkTable* table = representation ? representation->GetHistogramTable() : nullptr;
-    auto* values = table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET value")) : nullptr;
+    auto* values =
+      table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET value")) : nullptr;
     auto* visibility =
       table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET visibility")) : nullptr;
     double inRange = 0.0, total = 0.0;
@@ -316,7 +317,9 @@ void pqDualVisibilityPanelTest::run()
         .arg(panel->rangeVisibility(), 0, 'g', 12)
         .arg(inRange, 0, 'g', 12));
     this->check(total > 0 && std::abs(panel->rangeShare() - inRange / total) <= 1e-6,
-      QString("the share %1 equals sum / PET total %2").arg(panel->rangeShare()).arg(inRange / total));
+      QString("the share %1 equals sum / PET total %2")
+        .arg(panel->rangeShare())
+        .arg(inRange / total));
     this->check(readout->text().contains(QString::number(inRange, 'g', 6)),
       "the readout shows it: " + readout->text());
   }
@@ -355,7 +358,8 @@ void pqDualVisibilityPanelTest::run()
   {
     dragged = pointsBeforeDrag[4 * i] == 10.0 ? static_cast<vtkIdType>(i) : dragged;
   }
-  if (this->check(chart && pwf && dragged > 0, "the PET editor's chart widget and its SUV 10 point"))
+  if (this->check(
+        chart && pwf && dragged > 0, "the PET editor's chart widget and its SUV 10 point"))
   {
     // The x axis is the colour map's range where the editor has one (PET: 0 to 20 SUV).
     double range[2];
@@ -374,14 +378,17 @@ void pqDualVisibilityPanelTest::run()
                    .arg(size[0])
                    .arg(size[1])
                    .arg(ratio);
-    auto toPixel = [&](double x, double y) {
+    auto toPixel = [&](double x, double y)
+    {
       const double px = border + (x - range[0]) / (range[1] - range[0]) * (size[0] - 2 * border);
       const double py = size[1] - border - y * (size[1] - 2 * border);
-      return QPoint(static_cast<int>(std::lround(px / ratio)), static_cast<int>(std::lround(py / ratio)));
+      return QPoint(
+        static_cast<int>(std::lround(px / ratio)), static_cast<int>(std::lround(py / ratio)));
     };
     const QPoint from = toPixel(10.0, 0.8);
     const QPoint to = toPixel(10.0, 0.4);
-    auto send = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons) {
+    auto send = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons)
+    {
       QMouseEvent event(type, at, chart->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
       QCoreApplication::sendEvent(chart, &event);
       QCoreApplication::processEvents();
@@ -394,8 +401,8 @@ void pqDualVisibilityPanelTest::run()
     }
     send(QEvent::MouseButtonRelease, to, Qt::NoButton);
     const std::vector<double> pointsAfterDrag = Points(petPWF);
-    const double y = pointsAfterDrag.size() == pointsBeforeDrag.size() &&
-        pointsAfterDrag[4 * dragged] == 10.0
+    const double y =
+      pointsAfterDrag.size() == pointsBeforeDrag.size() && pointsAfterDrag[4 * dragged] == 10.0
       ? pointsAfterDrag[4 * dragged + 1]
       : -1.0;
     this->check(y > 0.3 && y < 0.5,

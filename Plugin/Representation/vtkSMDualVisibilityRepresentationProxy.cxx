@@ -3,12 +3,12 @@
 #include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkSMParaViewPipelineController.h>
-#include <vtkSMPropertyHelper.h>
 #include <vtkSMDomainIterator.h>
 #include <vtkSMDoubleRangeDomain.h>
 #include <vtkSMIntRangeDomain.h>
+#include <vtkSMParaViewPipelineController.h>
 #include <vtkSMProperty.h>
+#include <vtkSMPropertyHelper.h>
 #include <vtkSMPropertyIterator.h>
 #include <vtkSMProxyManager.h>
 #include <vtkSMSessionProxyManager.h>

@@ -60,7 +60,7 @@ protected:
   vtkWeakPointer<vtkObject> ProxyManager;
   unsigned long TimeKeeperObserver = 0;
   unsigned long ProxyManagerObserver = 0;
-  std::vector<vtkWeakPointer<vtkSMProxy>> TimeSources; // as last seen
+  std::vector<vtkWeakPointer<vtkSMProxy>> TimeSources;                  // as last seen
   std::map<std::string, vtkSmartPointer<vtkSMProperty>> AcceptedValues; // last in domain
   bool RestoringValue = false;
 

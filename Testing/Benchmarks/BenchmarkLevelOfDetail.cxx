@@ -118,7 +118,8 @@ int main(int argc, char* argv[])
       window->SetDesiredUpdateRate(pass == 0 ? fps : 0.0001);
       const auto start = std::chrono::steady_clock::now();
       window->Render(); // the mapper's read-back waits for the draw
-      seconds[pass] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      seconds[pass] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (pass == 0)
       {
         coarse->DeepCopy(mapper->GetHistogramTable());
@@ -130,8 +131,8 @@ int main(int argc, char* argv[])
     }
     interactive.push_back(seconds[0]);
     still.push_back(seconds[1]);
-    vtkDataArray* k = vtkDataArray::SafeDownCast(
-      coarse->GetFieldData()->GetAbstractArray("ImageSampleDistance"));
+    vtkDataArray* k =
+      vtkDataArray::SafeDownCast(coarse->GetFieldData()->GetAbstractArray("ImageSampleDistance"));
     distances.push_back(k ? k->GetComponent(0, 0) : 0.0);
     for (int m = 0; m < 2; ++m)
     {
@@ -160,7 +161,7 @@ int main(int argc, char* argv[])
   std::printf("interactive vs still: total |error| median %.2f %%, max %.2f %%; L1 of "
               "fractions median %.3f, max %.3f\n",
     Median(totalError),
-    totalError.empty() ? 0.0 : *std::max_element(totalError.begin(), totalError.end()),
-    Median(l1), l1.empty() ? 0.0 : *std::max_element(l1.begin(), l1.end()));
+    totalError.empty() ? 0.0 : *std::max_element(totalError.begin(), totalError.end()), Median(l1),
+    l1.empty() ? 0.0 : *std::max_element(l1.begin(), l1.end()));
   return 0;
 }

@@ -205,7 +205,8 @@ TEST(EmptySpaceSkipping, GridsOfAnyPlacementAreBitIdentical)
   camera->SetClippingRange(100, 800);
   ExpectBitIdentical(scene, "shifted, turned PET");
 
-  vtkMultiVolume* multi = vtkMultiVolume::SafeDownCast(scene.Renderer->GetVolumes()->GetItemAsObject(0));
+  vtkMultiVolume* multi =
+    vtkMultiVolume::SafeDownCast(scene.Renderer->GetVolumes()->GetItemAsObject(0));
   ASSERT_NE(multi, nullptr);
   multi->GetVolume(1)->SetPosition(-15, 10, 5);
   ExpectBitIdentical(scene, "PET volume moved by its matrix");
