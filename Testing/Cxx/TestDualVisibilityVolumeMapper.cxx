@@ -47,35 +47,6 @@ using namespace dualvis::test;
 namespace
 {
 
-struct Phantom
-{
-  vtkNew<vtkPETCTPhantomSource> Source;
-  vtkSmartPointer<vtkImageData> CT, PET;
-  vtkSmartPointer<vtkVolumeProperty> CTProperty, PETProperty;
-
-  Phantom()
-  {
-    this->Source->SetCTDimensions(64, 40, 116);
-    this->Source->SetCTSpacing(8, 8, 8);
-    this->Source->SetPETDimensions(32, 20, 58);
-    this->Source->SetPETSpacing(16, 16, 16);
-    this->Source->Update();
-    this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
-    this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
-    this->CTProperty = MakeRampProperty(-300, 300, 0.15, 8.0);
-    this->PETProperty = MakeRampProperty(1.5, 20, 0.6, 8.0);
-  }
-};
-
-void FrontView(vtkCamera* camera, double distance = 1500)
-{
-  camera->SetFocalPoint(0, 0, 458);
-  camera->SetPosition(0, -distance, 458);
-  camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(40);
-  camera->SetClippingRange(distance - 500, distance + 500);
-}
-
 void ExpectMatchesReference(GPUScene& scene, const char* what)
 {
   vtkDualVisibilityVolumeMapper* gpu = scene.Mapper;
@@ -101,7 +72,7 @@ void ExpectMatchesReference(GPUScene& scene, const char* what)
 
 TEST(VolumeMapper, PhantomMatchesTheCPUReference)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
   FrontView(scene.Camera);
   scene.Render();
@@ -110,7 +81,7 @@ TEST(VolumeMapper, PhantomMatchesTheCPUReference)
 
 TEST(VolumeMapper, PhantomFromSeveralCamerasWithROIAndClipPlanes)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
   FrontView(scene.Camera);
   const char* views[] = { "front", "side", "oblique", "back" };
@@ -173,7 +144,7 @@ TEST(VolumeMapper, ConservationAgainstTheRenderedAlpha)
 {
   // Sum of both histograms = sum of the final alpha of the rendered image (read back from the
   // window). Early termination is in both, so it cancels; 8-bit alpha limits the agreement.
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
   FrontView(scene.Camera);
   for (double azimuth : { 0.0, 45.0, 90.0 })
@@ -193,7 +164,7 @@ TEST(VolumeMapper, ConservationAgainstTheRenderedAlpha)
 
 TEST(VolumeMapper, MultisamplingDoesNotDoubleCount)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
   scene.Window->SetMultiSamples(8);
   FrontView(scene.Camera);
@@ -203,7 +174,7 @@ TEST(VolumeMapper, MultisamplingDoesNotDoubleCount)
 
 TEST(VolumeMapper, MovingTheCuboidChangesHistogramsNotTheImage)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
   FrontView(scene.Camera);
   scene.Render();
@@ -245,7 +216,7 @@ TEST(VolumeMapper, MovingTheCuboidChangesHistogramsNotTheImage)
 
 TEST(VolumeMapper, DeterministicTables)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
   FrontView(scene.Camera);
   scene.Camera->Azimuth(30);
@@ -327,7 +298,7 @@ TEST(VolumeMapper, TwoSphereOcclusionOnTheGPU)
 
 TEST(VolumeMapper, OneVolumeOneHistogram)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 96, 96, 4.0);
   FrontView(scene.Camera);
   scene.Render();
@@ -341,7 +312,7 @@ TEST(VolumeMapper, OneVolumeOneHistogram)
 
 TEST(VolumeMapper, EventAfterEveryRenderAndSwitchOff)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
   FrontView(scene.Camera);
   int events = 0;
@@ -387,7 +358,7 @@ TEST(VolumeMapper, InvalidHistogramsAreMarkedAndWarnedAbout)
     { "cropping", "cropping", [](GPUScene& s) { s.Mapper->CroppingOn(); },
       [](GPUScene& s) { s.Mapper->CroppingOff(); } },
   };
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
   FrontView(scene.Camera);
   vtkNew<MessageRecorder> messages;
@@ -420,7 +391,7 @@ TEST(VolumeMapper, OtherBlendModesAreMarkedInvalid)
 {
   // VTK's multi-volume path only composites; a single volume can be drawn as a MIP, but a
   // MIP has no visibility in the paper's sense.
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 64, 64, 4.0);
   FrontView(scene.Camera);
   vtkNew<MessageRecorder> messages;
@@ -436,7 +407,7 @@ TEST(VolumeMapper, OtherBlendModesAreMarkedInvalid)
 
 TEST(VolumeMapper, NaNScalarsAreRefused)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   vtkNew<vtkImageData> pet;
   pet->DeepCopy(phantom.PET);
   vtkFloatArray::SafeDownCast(pet->GetPointData()->GetScalars())->SetValue(123, NAN);
@@ -529,7 +500,7 @@ TEST(VolumeMapper, DepthPeelingWithTranslucentGeometryIsMarkedInvalid)
 {
   // Volumetric depth peeling draws the volume inside the peeling pass, ray segment by ray
   // segment: the visibility of a segment would miss what earlier segments accumulated.
-  Phantom phantom;
+  PhantomPair phantom;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
   FrontView(scene.Camera);
   vtkNew<vtkSphereSource> sphere;

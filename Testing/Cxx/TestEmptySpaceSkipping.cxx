@@ -32,28 +32,7 @@ using namespace dualvis::test;
 namespace
 {
 
-// The phantom pair on different grids (CT 8 mm, PET 16 mm).
-struct Phantom
-{
-  vtkNew<vtkPETCTPhantomSource> Source;
-  vtkSmartPointer<vtkImageData> CT, PET;
-  vtkNew<vtkVolumeProperty> CTProperty, PETProperty;
-
-  Phantom()
-  {
-    this->Source->SetCTDimensions(64, 40, 116);
-    this->Source->SetCTSpacing(8, 8, 8);
-    this->Source->SetPETDimensions(32, 20, 58);
-    this->Source->SetPETSpacing(16, 16, 16);
-    this->Source->Update();
-    this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
-    this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
-    vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty, 8.0);
-    vtkPETCTTransferFunctionPresets::ApplyPET(this->PETProperty, 8.0);
-  }
-};
-
-void FrontView(vtkCamera* camera, double distance = 1500)
+void ObliqueView(vtkCamera* camera, double distance = 1500)
 {
   camera->SetFocalPoint(0, 0, 458);
   camera->SetPosition(0.3 * distance, -distance, 458 + 0.2 * distance);
@@ -67,9 +46,9 @@ void FrontView(vtkCamera* camera, double distance = 1500)
 // The phantom under the presets, two grids, from outside: bit-identical, and skipping engages.
 TEST(EmptySpaceSkipping, PhantomIsBitIdentical)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   ExpectBitIdentical(scene, "phantom, front");
   scene.Camera->Azimuth(70);
   scene.Camera->Elevation(25);
@@ -80,9 +59,9 @@ TEST(EmptySpaceSkipping, PhantomIsBitIdentical)
 // The ROI cuboid (counting only) and clip planes (cutting both): bit-identical.
 TEST(EmptySpaceSkipping, ROIAndClipPlanesAreBitIdentical)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   scene.Mapper->ROIEnabledOn();
   scene.Mapper->SetROIBounds(-150, 60, -80, 30, 250, 620);
   ExpectBitIdentical(scene, "ROI cuboid");
@@ -101,9 +80,9 @@ TEST(EmptySpaceSkipping, ROIAndClipPlanesAreBitIdentical)
 // follows every edit, so each edit stays bit-identical.
 TEST(EmptySpaceSkipping, OccupancyFollowsTransferFunctionEdits)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   const Frame before = ExpectBitIdentical(scene, "presets");
 
   // Air and the body's soft tissue become visible (skipping on throughout the edit).
@@ -148,7 +127,7 @@ TEST(EmptySpaceSkipping, OccupancyFollowsTransferFunctionEdits)
 // The camera inside the union box (rays start inside, near clipping): bit-identical.
 TEST(EmptySpaceSkipping, CameraInsideTheVolume)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 128, 128, 4.0);
   vtkCamera* camera = scene.Camera;
   camera->SetPosition(-60, -100, 700);
@@ -163,9 +142,9 @@ TEST(EmptySpaceSkipping, CameraInsideTheVolume)
 // A single volume (plain vtkVolume, one histogram), including a direction matrix.
 TEST(EmptySpaceSkipping, SingleVolumeIsBitIdentical)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, nullptr, phantom.CTProperty, nullptr, 128, 128, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   ExpectBitIdentical(scene, "CT alone");
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0, 0, 500);
@@ -216,9 +195,9 @@ TEST(EmptySpaceSkipping, GridsOfAnyPlacementAreBitIdentical)
 // scalar opacity is still skipped by VTK's own test, so these stay bit-identical too.
 TEST(EmptySpaceSkipping, ShadingAndGradientOpacity)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 96, 96, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   phantom.CTProperty->ShadeOn();
   phantom.PETProperty->ShadeOn();
   ExpectBitIdentical(scene, "shading");
@@ -235,9 +214,9 @@ TEST(EmptySpaceSkipping, ShadingAndGradientOpacity)
 // Where skipping cannot be proven exact it does not run, and says why; the image is the same.
 TEST(EmptySpaceSkipping, OffWhereNotExactAndSaysWhy)
 {
-  Phantom phantom;
+  PhantomPair phantom(PhantomPair::Functions::Presets);
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, 64, 64, 4.0);
-  FrontView(scene.Camera);
+  ObliqueView(scene.Camera);
   scene.Mapper->SetBlendModeToMaximumIntensity();
   const Frame on = RenderFrame(scene, true);
   EXPECT_NE(on.OffReason.find("composite"), std::string::npos) << on.OffReason;

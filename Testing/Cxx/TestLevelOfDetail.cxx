@@ -30,35 +30,6 @@ using namespace dualvis::test;
 namespace
 {
 
-struct Phantom
-{
-  vtkNew<vtkPETCTPhantomSource> Source;
-  vtkSmartPointer<vtkImageData> CT, PET;
-  vtkSmartPointer<vtkVolumeProperty> CTProperty, PETProperty;
-
-  Phantom()
-  {
-    this->Source->SetCTDimensions(64, 40, 116);
-    this->Source->SetCTSpacing(8, 8, 8);
-    this->Source->SetPETDimensions(32, 20, 58);
-    this->Source->SetPETSpacing(16, 16, 16);
-    this->Source->Update();
-    this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
-    this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
-    this->CTProperty = MakeRampProperty(-300, 300, 0.15, 8.0);
-    this->PETProperty = MakeRampProperty(1.5, 20, 0.6, 8.0);
-  }
-};
-
-void FrontView(vtkCamera* camera)
-{
-  camera->SetFocalPoint(0, 0, 458);
-  camera->SetPosition(0, -1500, 458);
-  camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(40);
-  camera->SetClippingRange(1000, 2000);
-}
-
 double FieldNumber(vtkTable* table, const char* name)
 {
   auto* array = vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray(name));
@@ -162,7 +133,7 @@ TEST(LevelOfDetail, ScaleIsPixelsPerRayCast)
 // agree with ISD 1; the still frame afterwards equals a fresh ISD-1 render bit for bit.
 TEST(LevelOfDetail, CoarseImageSampleDistanceIsApproximateThenExactAgain)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   const int w = 241, h = 181;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, w, h, 4.0);
   scene.Mapper->SetNumberOfBins(32); // 256 bins of a few rays each would measure noise
@@ -218,7 +189,7 @@ TEST(LevelOfDetail, CoarseImageSampleDistanceIsApproximateThenExactAgain)
 // SampleDistance as set (VTK's own adjustment would replace it); off, nothing coarsens.
 TEST(LevelOfDetail, AutoAdjustCoarsensInteractiveRendersOnly)
 {
-  Phantom phantom;
+  PhantomPair phantom;
   const int w = 161, h = 123;
   GPUScene scene(phantom.CT, phantom.PET, phantom.CTProperty, phantom.PETProperty, w, h, 4.0);
   FrontView(scene.Camera);

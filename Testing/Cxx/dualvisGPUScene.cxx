@@ -4,6 +4,10 @@
 
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
+#include "vtkPETCTPhantomSource.h"
+#include "vtkPETCTTransferFunctionPresets.h"
+
+#include "dualvisTestScenes.h"
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
@@ -136,6 +140,41 @@ double GPUScene::WindowAlphaSum()
     sum += rgba->GetComponent(i, 3);
   }
   return sum;
+}
+
+PhantomPair::PhantomPair(Functions functions)
+  : Source(vtkSmartPointer<vtkPETCTPhantomSource>::New())
+{
+  this->Source->SetCTDimensions(64, 40, 116);
+  this->Source->SetCTSpacing(8, 8, 8);
+  this->Source->SetPETDimensions(32, 20, 58);
+  this->Source->SetPETSpacing(16, 16, 16);
+  this->Source->Update();
+  this->CT = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
+  this->PET = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(1));
+  if (functions == Functions::Ramps)
+  {
+    this->CTProperty = MakeRampProperty(-300, 300, 0.15, 8.0);
+    this->PETProperty = MakeRampProperty(1.5, 20, 0.6, 8.0);
+  }
+  else
+  {
+    this->CTProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+    this->PETProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+    vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty, 8.0);
+    vtkPETCTTransferFunctionPresets::ApplyPET(this->PETProperty, 8.0);
+  }
+}
+
+PhantomPair::~PhantomPair() = default;
+
+void FrontView(vtkCamera* camera, double distance)
+{
+  camera->SetFocalPoint(0, 0, 458);
+  camera->SetPosition(0, -distance, 458);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(40);
+  camera->SetClippingRange(distance - 500, distance + 500);
 }
 
 double FractionL1(vtkTable* a, vtkTable* b, const std::string& modality)

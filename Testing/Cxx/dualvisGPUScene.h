@@ -15,6 +15,7 @@ class vtkCamera;
 class vtkDualVisibilityHistogramFilter;
 class vtkDualVisibilityVolumeMapper;
 class vtkImageData;
+class vtkPETCTPhantomSource;
 class vtkMultiVolume;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -56,6 +57,25 @@ private:
 };
 
 /// L1 distance between the "<N> visibility fraction" columns of two tables.
+/// The phantom pair on different grids: CT 64 x 40 x 116 points at 8 mm, PET at 16 mm.
+struct PhantomPair
+{
+  enum class Functions
+  {
+    Ramps,  ///< CT opacity ramp -300..300 HU to 0.15, PET 1.5..20 SUV to 0.6 (unit distance 8)
+    Presets ///< vtkPETCTTransferFunctionPresets (unit distance 8)
+  };
+  explicit PhantomPair(Functions functions = Functions::Ramps);
+  ~PhantomPair();
+
+  vtkSmartPointer<vtkPETCTPhantomSource> Source;
+  vtkSmartPointer<vtkImageData> CT, PET;
+  vtkSmartPointer<vtkVolumeProperty> CTProperty, PETProperty;
+};
+
+/// Looks at the phantom's centre (0, 0, 458) from -y, @a distance away, view angle 40.
+void FrontView(vtkCamera* camera, double distance = 1500);
+
 double FractionL1(vtkTable* a, vtkTable* b, const std::string& modality);
 
 /// Compares the window with a PNG baseline (VTK's image difference); writes the test image
