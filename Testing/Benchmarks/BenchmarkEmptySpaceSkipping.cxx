@@ -20,6 +20,7 @@
 //     [--scaling-frames=3] [--abdomen-sample-distance=1.5]
 // --scenes= (empty) runs no scene; the scaling runs only where their option is given. Phantom
 // sample distance: half the CT voxel (so it shrinks as n grows, as a user would set it).
+#include "dualvisBenchmark.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 #include "vtkPETCTTransferFunctionPresets.h"
@@ -54,21 +55,10 @@
 #include <utility>
 #include <vector>
 
+using namespace dualvis::benchmark;
+
 namespace
 {
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-struct Config
-{
-  vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
-  vtkNew<vtkMultiVolume> Volumes;
-  vtkNew<vtkVolume> CT, PET;
-};
 
 // One scene's figures (medians in seconds).
 struct Result
@@ -109,15 +99,7 @@ Result Run(const char* scene, vtkImageData* ct, vtkImageData* pet, int width, in
     }
     config.Mapper->SetInputDataObject(0, ct);
     config.Mapper->SetInputDataObject(1, pet);
-    config.Mapper->SetAutoAdjustSampleDistances(0);
-    config.Mapper->SetSampleDistance(sampleDistance);
-    config.CT->SetProperty(ctProperty);
-    config.PET->SetProperty(petProperty);
-    config.Volumes->SetVolume(config.CT, 0);
-    config.Volumes->SetVolume(config.PET, 1);
-    config.Volumes->SetMapper(config.Mapper);
-    config.Volumes->SetVisibility(c == 0);
-    renderer->AddVolume(config.Volumes);
+    config.AddTo(renderer, ctProperty, petProperty, sampleDistance, c == 0);
   }
 
   // Orbit the union box (the first config's bounds: all three draw the same pair).
@@ -146,14 +128,8 @@ Result Run(const char* scene, vtkImageData* ct, vtkImageData* pet, int width, in
     camera->Azimuth(360.0 / (warmUp + frames));
     for (int c = 0; c < 3; ++c)
     {
-      for (int other = 0; other < 3; ++other)
-      {
-        configs[other].Volumes->SetVisibility(other == c);
-      }
-      const auto start = std::chrono::steady_clock::now();
-      window->Render();
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ShowOnly(configs, 3, c);
+      const double seconds = SecondsToRender(window);
       if (frame >= warmUp)
       {
         times[c].push_back(seconds);
@@ -180,10 +156,7 @@ Result Run(const char* scene, vtkImageData* ct, vtkImageData* pet, int width, in
   }
 
   // A transfer-function edit: the occupancy update alone (the block tables stay).
-  for (int other = 0; other < 3; ++other)
-  {
-    configs[other].Volumes->SetVisibility(other == 2);
-  }
+  ShowOnly(configs, 3, 2);
   std::vector<double> updates;
   for (int edit = 0; edit < 3; ++edit)
   {

@@ -8,6 +8,7 @@
 // The camera orbits the PET-CT phantom pair; medians over the frames after a warm-up.
 //
 //   BenchmarkGPUMapper [frames=24] [scaling-frames=6]
+#include "dualvisBenchmark.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 #include "vtkPETCTTransferFunctionPresets.h"
@@ -32,26 +33,14 @@
 #include <string>
 #include <vector>
 
+using namespace dualvis::benchmark;
+
 namespace
 {
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 struct Result
 {
   double Stock, Off, On, ReadBack;
-};
-
-// One configuration: a mapper drawing the pair through its own vtkMultiVolume.
-struct Config
-{
-  vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
-  vtkNew<vtkMultiVolume> Volumes;
-  vtkNew<vtkVolume> CT, PET;
 };
 
 Result Measure(int n, int viewport, int frames)
@@ -95,15 +84,7 @@ Result Measure(int n, int viewport, int frames)
     Config& config = configs[c];
     config.Mapper->SetInputConnection(0, phantom->GetOutputPort(0));
     config.Mapper->SetInputConnection(1, phantom->GetOutputPort(1));
-    config.Mapper->SetAutoAdjustSampleDistances(0);
-    config.Mapper->SetSampleDistance(sampleDistance);
-    config.CT->SetProperty(ctProperty);
-    config.PET->SetProperty(petProperty);
-    config.Volumes->SetVolume(config.CT, 0);
-    config.Volumes->SetVolume(config.PET, 1);
-    config.Volumes->SetMapper(config.Mapper);
-    config.Volumes->SetVisibility(false);
-    renderer->AddVolume(config.Volumes);
+    config.AddTo(renderer, ctProperty, petProperty, sampleDistance, false);
   }
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -121,14 +102,8 @@ Result Measure(int n, int viewport, int frames)
     camera->Azimuth(360.0 / (warmUp + frames));
     for (int c = 0; c < 3; ++c)
     {
-      for (int other = 0; other < 3; ++other)
-      {
-        configs[other].Volumes->SetVisibility(other == c);
-      }
-      const auto start = std::chrono::steady_clock::now();
-      window->Render(); // the mapper ends its draw with glFinish
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ShowOnly(configs, 3, c);
+      const double seconds = SecondsToRender(window);
       if (frame >= warmUp)
       {
         times[c].push_back(seconds);

@@ -8,6 +8,7 @@
 // and how far the interactive totals and visibility fractions are from the still frame's.
 //
 //   BenchmarkLevelOfDetail [frames=12] [fps=5] [n=256] [viewport=512]
+#include "dualvisBenchmark.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 #include "vtkPETCTTransferFunctionPresets.h"
@@ -32,14 +33,10 @@
 #include <string>
 #include <vector>
 
+using namespace dualvis::benchmark;
+
 namespace
 {
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 double FractionL1(vtkTable* a, vtkTable* b, const std::string& modality)
 {
   const std::string name = modality + " visibility fraction";
@@ -116,10 +113,7 @@ int main(int argc, char* argv[])
     for (int pass = 0; pass < 2; ++pass)
     {
       window->SetDesiredUpdateRate(pass == 0 ? fps : 0.0001);
-      const auto start = std::chrono::steady_clock::now();
-      window->Render(); // the mapper's read-back waits for the draw
-      seconds[pass] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      seconds[pass] = SecondsToRender(window); // the mapper's read-back waits for the draw
       if (pass == 0)
       {
         coarse->DeepCopy(mapper->GetHistogramTable());
