@@ -11,6 +11,8 @@
 set(_vtk_module_no_namespace_abi_mangling ON)
 
 set(sources
+  dualvis/ContourRasterizer.cxx
+  dualvis/ContourStack.cxx
   dualvis/EmptySpace.cxx
   dualvis/ImageGrid.cxx
   dualvis/SeriesGeometry.cxx
@@ -18,11 +20,14 @@ set(sources
   dualvis/VisibilityRayCaster.cxx)
 
 set(headers
+  dualvis/ContourRasterizer.h
+  dualvis/ContourStack.h
   dualvis/DICOMSliceHeader.h
   dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
   dualvis/SeriesGeometry.h
+  dualvis/StructureContours.h
   dualvis/SUV.h
   dualvis/TransferFunctionTable.h
   dualvis/TrilinearSampler.h

@@ -3,6 +3,7 @@
 # Tests of DualVisibility::Core (Core.*). The executable links the core and GoogleTest only:
 # that it builds (and TestCoreIsVTKFree.cxx's include check) shows the core needs no VTK.
 add_executable(DualVisibilityCoreTests
+  TestContourRasterizer.cxx
   TestCoreIsVTKFree.cxx
   TestEmptySpace.cxx
   TestHistogramSettings.cxx

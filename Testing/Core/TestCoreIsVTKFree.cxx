@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The core's headers compile without VTK: this executable links DualVisibility::Core and
 // GoogleTest only, and no VTK header may be reachable from its include path.
+#include "dualvis/ContourRasterizer.h"
+#include "dualvis/ContourStack.h"
 #include "dualvis/EmptySpace.h"
 #include "dualvis/HistogramSettings.h"
 #include "dualvis/ImageGrid.h"

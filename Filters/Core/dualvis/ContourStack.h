@@ -1,0 +1,112 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+// One structure's closed planar contours as a stack of parallel planes, and the inside rule
+// that turns them into a volume (plain C++, no VTK).
+//
+// The inside rule, as clinical planning systems apply it to RT Structure Sets:
+// - Planes: the contours are grouped by their offset along the common normal (Newell's normal
+//   of each polygon; contours within 0.05 mm of one offset share a plane). A plane's
+//   polygons combine by the even-odd rule: a point is inside where an odd number of them
+//   encloses it, so a contour inside another is a hole, and two contours side by side on one
+//   slice are both kept.
+// - Between planes: every plane stands for a slab along the normal reaching half-way to its
+//   neighbours, so a point takes the contours of the nearest plane. Where the gap to a
+//   neighbour is over 1.5 x the median gap (the ROI has a break, e.g. two lesions in one ROI),
+//   or where there is no neighbour (the first and last planes), the slab reaches half the
+//   median gap. A stack of one plane is a slab of @a fallbackGap (the reference grid's spacing
+//   along the normal). The volume is then sum(area x slab) = sum(area) x gap for even gaps,
+//   the contours' own volume. Nothing is interpolated between planes (no shape blending).
+// - In the plane: a point is projected onto the plane along the normal and tested there, so a
+//   grid oblique to the contours (any direction matrix) is handled. Points exactly on an edge
+//   follow the half-open crossing test (consistent: of two polygons sharing an edge, one
+//   takes it).
+// Only CLOSED_PLANAR contours are areas; POINT, OPEN_PLANAR and OPEN_NONPLANAR are left out.
+// Contours with fewer than 3 distinct points or no area, and contours not parallel to the
+// first plane's normal (over 0.8 degrees), are left out and counted.
+#ifndef dualvis_ContourStack_h
+#define dualvis_ContourStack_h
+
+#include "DualVisibilityCoreModule.h"
+#include "dualvis/StructureContours.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace dualvis
+{
+
+class DUALVISIBILITYCORE_EXPORT ContourStack
+{
+public:
+  /// One plane of contours and the slab of space it stands for.
+  struct Plane
+  {
+    double Offset = 0.0; ///< along Normal (mm)
+    double Below = 0.0;  ///< the slab is [Offset - Below, Offset + Above)
+    double Above = 0.0;
+    /// The polygons projected onto (U, V): u0, v0, u1, v1 ... each; with their bounds.
+    std::vector<std::vector<double>> Polygons;
+    std::vector<std::vector<double>> Bounds; ///< umin, umax, vmin, vmax per polygon
+    double Area = 0.0;                       ///< even-odd area (mm2): holes subtracted
+  };
+
+  /// What was left out when the stack was built.
+  struct Counts
+  {
+    std::size_t ClosedPlanar = 0; ///< CLOSED_PLANAR contours used
+    std::size_t Points = 0;       ///< POINT contours (never areas)
+    std::size_t Open = 0;         ///< OPEN_PLANAR and OPEN_NONPLANAR (never areas)
+    std::size_t Degenerate = 0;   ///< closed, but under 3 points or no area
+    std::size_t NotParallel = 0;  ///< closed, but not parallel to the stack's normal
+  };
+
+  /// The stack of @a structure's CLOSED_PLANAR contours. @a fallbackGap (mm, > 0) is the slab
+  /// of a stack with a single plane.
+  ContourStack(const Structure& structure, double fallbackGap);
+
+  bool IsEmpty() const { return this->Planes.empty(); }
+  const std::vector<Plane>& GetPlanes() const { return this->Planes; }
+  const Counts& GetCounts() const { return this->Count; }
+  /// Unit normal of the planes, and the in-plane axes (U, V, Normal right-handed).
+  const double* GetNormal() const { return this->Normal; }
+  const double* GetU() const { return this->U; }
+  const double* GetV() const { return this->V; }
+  /// The median gap between neighbouring planes (0 with fewer than two planes).
+  double GetMedianGap() const { return this->MedianGap; }
+
+  /// Sets the slab of a single-plane stack (@a gap > 0) and recomputes the slabs.
+  void SetFallbackGap(double gap);
+
+  /// Index of the plane whose slab holds @a world's offset along the normal, -1 if none.
+  int PlaneAt(const double world[3]) const;
+  /// Whether @a world is inside the contours of plane @a plane (even-odd, in the plane).
+  bool InsidePlane(int plane, const double world[3]) const;
+  /// The inside rule: PlaneAt, then InsidePlane.
+  bool Inside(const double world[3]) const
+  {
+    const int plane = this->PlaneAt(world);
+    return plane >= 0 && this->InsidePlane(plane, world);
+  }
+
+  /// The volume the rule gives in continuous space: sum of plane area x slab (mm3).
+  double Volume() const;
+
+  /// Newell's normal of a closed polygon (x, y, z triplets), not normalised: its length is
+  /// twice the polygon's area.
+  static void NewellNormal(const std::vector<double>& points, double normal[3]);
+
+private:
+  void ComputeSlabs();
+
+  std::vector<Plane> Planes;
+  Counts Count;
+  double Normal[3] = { 0.0, 0.0, 1.0 };
+  double U[3] = { 1.0, 0.0, 0.0 };
+  double V[3] = { 0.0, 1.0, 0.0 };
+  double MedianGap = 0.0;
+  double FallbackGap = 1.0;
+};
+
+} // namespace dualvis
+
+#endif
