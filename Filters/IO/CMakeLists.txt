@@ -4,19 +4,22 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/dualvisFindGDCM.cmake")
 
 set(classes
   vtkPatientFrameImageReader
-  vtkPETCTDICOMReader)
+  vtkPETCTDICOMReader
+  vtkRTStructureSetReader)
 
 set(sources
   dualvisDICOMFileWalker.cxx
   dualvisDICOMSlice.cxx
-  dualvisDICOMStructureCheck.cxx)
+  dualvisDICOMStructureCheck.cxx
+  dualvisRTStructureFile.cxx)
 
-# GDCM stays inside the module: it is used in dualvisDICOMSlice.cxx only. The SUV arithmetic,
+# GDCM stays inside the module: it is used in dualvisDICOMSlice.cxx and dualvisRTStructureFile.cxx only. The SUV arithmetic,
 # the slice header and the series geometry are in the VTK-free core (Filters/Core/dualvis).
 set(private_headers
   dualvisDICOMFileWalker.h
   dualvisDICOMSlice.h
-  dualvisDICOMStructureCheck.h)
+  dualvisDICOMStructureCheck.h
+  dualvisRTStructureFile.h)
 
 vtk_module_add_module(DualVisibility::IO
   CLASSES         ${classes}
