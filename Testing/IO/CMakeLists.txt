@@ -7,7 +7,10 @@ add_executable(DualVisibilityIOTests
   TestPETCTDICOMReader.cxx
   TestSTS001.cxx
   TestPatientFrameImageReader.cxx
-  dualvisTestDICOM.cxx)
+  TestRTStructureSetReader.cxx
+  TestSTS001StructureSet.cxx
+  dualvisTestDICOM.cxx
+  dualvisTestStructureSet.cxx)
 target_link_libraries(DualVisibilityIOTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::IO DualVisibility::Preprocessing DualVisibility::Filters
   gdcmMSFF
