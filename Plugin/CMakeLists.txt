@@ -15,6 +15,7 @@ paraview_add_plugin(DualVisibility
   SERVER_MANAGER_XML  "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTPhantomSource.xml"
                       "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTReaders.xml"
                       "${PROJECT_SOURCE_DIR}/ServerManagerXML/PETCTPreprocessing.xml"
+                      "${PROJECT_SOURCE_DIR}/ServerManagerXML/RTStructureSetReader.xml"
                       "${PROJECT_SOURCE_DIR}/ServerManagerXML/DualVisibilityVolumeRepresentation.xml"
                       "${PROJECT_SOURCE_DIR}/ServerManagerXML/VisibilityHistogramsSource.xml")
 if (dualvisibility_panel_sources)

@@ -36,12 +36,16 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   add_test(NAME "pvpython.io_open_dicom"
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_open_dicom.py")
+  add_test(NAME "pvpython.io_rtstruct"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_rtstruct.py")
   add_test(NAME "pvpython.io_open_dicom_study"
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
             "${PROJECT_SOURCE_DIR}/examples/Python/open_dicom_study.py"
             "${DUALVISIBILITY_DATA_DIR}/STS_001")
   # Exit code 125: the real data is absent, the test is skipped (and says so).
   set_tests_properties("pvpython.io_proxies" "pvpython.io_open_dicom" "pvpython.io_open_dicom_study"
+    "pvpython.io_rtstruct"
     PROPERTIES
     ENVIRONMENT "${io_env}"
     SKIP_RETURN_CODE 125)

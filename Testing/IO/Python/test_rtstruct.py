@@ -1,0 +1,90 @@
+# SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""pvpython: the RT Structure Set Reader proxy. File > Open offers it (and not the series
+reader) for STS_001's structure set, and the series reader (not it) for a CT slice; with the
+CT as Reference Grid its label map holds the GTV with the contours' own volume, worked out here
+from the contour points of output 0 (shoelace area per plane x the median gap), within 5 %.
+Exits 125 (skipped) where ../shared/data/STS_001 is absent."""
+import os
+import sys
+
+import numpy
+from paraview import servermanager
+from paraview.simple import LoadPlugin, OutputPort
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+LoadPlugin(os.environ["DUALVISIBILITY_PLUGIN"], remote=False, ns=globals())
+from dualvisibility import vtkRTStructureSetReader  # noqa: E402,F401 (the wrapped class imports)
+
+data = os.environ.get("DUALVISIBILITY_DATA_DIR", "")
+structures = os.path.join(data, "STS_001", "RTSTRUCT", "GTV_Mass_PET.dcm")
+ct_folder = os.path.join(data, "STS_001", "CT_thigh")
+if not (os.path.isfile(structures) and os.path.isdir(ct_folder)):
+    print("skipped: %s or %s is absent" % (structures, ct_folder))
+    sys.exit(125)
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+def possible_readers(path):
+    """Names of the reader proxies File > Open offers for `path`."""
+    factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    readers = factory.GetPossibleReaders(path, servermanager.ActiveConnection.Session)
+    return [readers.GetString(i + 1) for i in range(0, readers.GetLength(), 3)]
+
+
+offered = possible_readers(structures)
+check("RTStructureSetReader" in offered, "File > Open does not offer the RT reader: %s" % offered)
+check("PETCTDICOMSeriesReader" not in offered,
+      "the series reader claims the structure set: %s" % offered)
+slice_file = os.path.join(ct_folder, sorted(os.listdir(ct_folder))[0])
+offered = possible_readers(slice_file)
+check("RTStructureSetReader" not in offered, "the RT reader claims a CT slice: %s" % offered)
+
+ct = PETCTDICOMFolderReader(FileName=ct_folder)  # noqa: F821
+rtstruct = RTStructureSetReader(FileName=structures, ReferenceGrid=ct)  # noqa: F821
+rtstruct.UpdatePipeline()
+
+# The contours' own volume from output 0's points: one closed polyline per contour.
+contours = servermanager.Fetch(rtstruct, idx=0)
+points = vtk_to_numpy(contours.GetPoints().GetData())
+lines = contours.GetLines()
+ids = vtk_to_numpy(lines.GetConnectivityArray())
+offsets = vtk_to_numpy(lines.GetOffsetsArray())
+area_by_z = {}
+for c in range(lines.GetNumberOfCells()):
+    xyz = points[ids[offsets[c]:offsets[c + 1] - 1]]  # the repeated first point left out
+    x, y = xyz[:, 0], xyz[:, 1]
+    area = 0.5 * abs(numpy.dot(x, numpy.roll(y, -1)) - numpy.dot(numpy.roll(x, -1), y))
+    z = round(float(xyz[0, 2]), 2)
+    area_by_z[z] = area_by_z.get(z, 0.0) + area
+planes = sorted(area_by_z)
+gap = float(numpy.median(numpy.diff(planes)))
+contour_ml = sum(area_by_z.values()) * gap / 1000.0
+check(lines.GetNumberOfCells() == 32, "%d contours, 32 expected" % lines.GetNumberOfCells())
+
+labels = servermanager.Fetch(rtstruct, idx=1)
+label = vtk_to_numpy(labels.GetPointData().GetArray("Label"))
+spacing = labels.GetSpacing()
+label_ml = int((label == 1).sum()) * spacing[0] * spacing[1] * spacing[2] / 1000.0
+check(labels.GetNumberOfPoints() == 198 * 202 * 59, "the label map is not on the CT grid")
+check(abs(label_ml - contour_ml) < 0.05 * contour_ml,
+      "label %.2f mL against the contours' %.2f mL" % (label_ml, contour_ml))
+check(labels.GetFieldData().GetAbstractArray("ROIName").GetValue(0) == "GTV_Mass_PET",
+      "no ROIName in the label map's field data")
+frame_check = labels.GetFieldData().GetAbstractArray("FrameOfReferenceCheck").GetValue(0)
+check(frame_check.startswith("the same"), "frame check: %s" % frame_check)
+info = rtstruct.GetDataInformation(1).GetPointDataInformation().GetArrayInformation("Label")
+check(info is not None and info.GetComponentRange(0) == (0.0, 1.0),
+      "the proxy's output 1 has no 0/1 Label array")
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("ok: GTV_Mass_PET on the CT grid %.2f mL, contours %.2f mL (gap %.2f mm, %d planes)"
+      % (label_ml, contour_ml, gap, len(planes)))
