@@ -431,12 +431,15 @@ TEST_F(RTStructureSet, UnusableContourDataIsSkippedByName)
   ContourSpec broken = AxialRectangle(-1, 1, -1, 1, 2.0);
   broken.Points.pop_back(); // 11 numbers: not triplets
   set.ROIs[0].Contours.push_back(broken);
+  ContourSpec notANumber = AxialRectangle(-1, 1, -1, 1, 4.0);
+  notANumber.Points[4] = NAN; // written as "nan"
+  set.ROIs[0].Contours.push_back(notANumber);
   vtkNew<vtkRTStructureSetReader> reader;
   vtkNew<MessageRecorder> messages;
   messages->Observe(reader);
   reader->SetFileName(this->Write(set).c_str());
   reader->Update();
   EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
-  EXPECT_TRUE(messages->HasWarning("ROI 7 'GTV_ring': 1 contours skipped")) << messages->Summary();
+  EXPECT_TRUE(messages->HasWarning("ROI 7 'GTV_ring': 2 contours skipped")) << messages->Summary();
   EXPECT_EQ(reader->GetContours()->GetNumberOfLines(), 10);
 }

@@ -41,6 +41,7 @@ namespace fs = std::filesystem;
 
 const fs::path StudyFolder = fs::path(DUALVISIBILITY_DATA_DIR) / "STS_001";
 const fs::path PETStructures = StudyFolder / "RTSTRUCT" / "GTV_Mass_PET.dcm";
+const fs::path CTStructures = StudyFolder / "RTSTRUCT" / "GTV_Mass_CT.dcm";
 
 bool HaveData()
 {
@@ -202,18 +203,18 @@ struct STS001StructureSet : public ::testing::Test
   }
 
   // The GTV's label map on @a grid, no errors and no warnings expected.
-  static void Rasterise(vtkImageData* grid, vtkImageData* out)
+  static void Rasterise(vtkImageData* grid, vtkImageData* out, const fs::path& file = PETStructures)
   {
     vtkNew<vtkRTStructureSetReader> reader;
     vtkNew<MessageRecorder> messages;
     messages->Observe(reader);
-    reader->SetFileName(PETStructures.string().c_str());
+    reader->SetFileName(file.string().c_str());
     reader->SetReferenceGridData(grid);
     reader->Update();
     EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
     EXPECT_TRUE(messages->Warnings.empty()) << messages->Summary();
     EXPECT_EQ(reader->GetNumberOfROIs(), 1);
-    EXPECT_STREQ(reader->GetROIName(0), "GTV_Mass_PET");
+    EXPECT_EQ(reader->GetROIName(0), file.stem().string());
     out->DeepCopy(reader->GetLabelMap());
   }
 };
@@ -367,4 +368,35 @@ TEST_F(STS001StructureSet, LabelLiesOnThePETsHotRegion)
             << " voxels; hot region (SUV > " << 0.4 * peak << ", " << hotVoxels
             << " voxels) centroid " << distance << " mm from the GTV's; " << aboveInGTV << " of "
             << above << " crop voxels over SUV 2.5 are in the GTV\n";
+}
+
+// The same tumour outlined on the CT: its label on the CT grid against its own contours, and
+// against the PET outline. In this redistribution the two outlines are nearly the same points
+// (contour volumes 365.17 and 365.18 mL; the labels' Jaccard index measured 1.0).
+TEST_F(STS001StructureSet, GTVOutlinedOnTheCT)
+{
+  if (!fs::is_regular_file(CTStructures))
+  {
+    GTEST_SKIP() << CTStructures.string() << " is absent: skipped";
+  }
+  const ContourFigures own = FiguresFromFile(CTStructures.string());
+  vtkNew<vtkImageData> onCT, petOnCT;
+  Rasterise(CT->GetOutput(), onCT, CTStructures);
+  Rasterise(CT->GetOutput(), petOnCT, PETStructures);
+  const LabelFigures ct = FiguresFromLabel(onCT);
+  EXPECT_NEAR(ct.VolumeML, own.VolumeML, 0.05 * own.VolumeML);
+  vtkDataArray* a = onCT->GetPointData()->GetArray("Label");
+  vtkDataArray* b = petOnCT->GetPointData()->GetArray("Label");
+  std::size_t both = 0, either = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const bool x = a->GetComponent(i, 0) == 1, y = b->GetComponent(i, 0) == 1;
+    both += x && y;
+    either += x || y;
+  }
+  const double jaccard = either ? double(both) / double(either) : 0.0;
+  EXPECT_GT(jaccard, 0.95) << "the two outlines of one tumour";
+  std::cout << "STS_001 GTV_Mass_CT: contours " << own.VolumeML << " mL (" << own.Contours
+            << " contours, gap " << own.Gap << " mm); CT grid " << ct.VolumeML
+            << " mL; overlap with GTV_Mass_PET (Jaccard) " << jaccard << "\n";
 }

@@ -32,9 +32,10 @@ def check(condition, message):
 
 
 def possible_readers(path):
-    """Names of the reader proxies File > Open offers for `path`."""
+    """Names of the reader proxies File > Open offers for `path` (its list to choose from:
+    extension and CanReadFile)."""
     factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
-    readers = factory.GetPossibleReaders(path, servermanager.ActiveConnection.Session)
+    readers = factory.GetReaders(path, servermanager.ActiveConnection.Session)
     return [readers.GetString(i + 1) for i in range(0, readers.GetLength(), 3)]
 
 
