@@ -21,7 +21,7 @@
         <Documentation>The RT Structure Set file (Modality RTSTRUCT).</Documentation>
       </StringVectorProperty>
       <InputProperty name="ReferenceGrid" command="SetInputConnection" port_index="0"
-                     null_on_empty="1" label="Reference Grid">
+                     null_on_empty="1" label="Reference Grid" panel_widget="input_selector">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
