@@ -15,6 +15,7 @@ set(sources
   dualvis/ImageGrid.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
+  dualvis/UptakeStatistics.cxx
   dualvis/VisibilityRayCaster.cxx)
 
 set(headers
@@ -26,6 +27,7 @@ set(headers
   dualvis/SUV.h
   dualvis/TransferFunctionTable.h
   dualvis/TrilinearSampler.h
+  dualvis/UptakeStatistics.h
   dualvis/VisibilityMath.h
   dualvis/VisibilityRayCaster.h)
 

@@ -9,6 +9,7 @@ add_executable(DualVisibilityCoreTests
   TestSeriesGeometry.cxx
   TestSUV.cxx
   TestTrilinearSampler.cxx
+  TestUptakeStatistics.cxx
   TestVisibilityMath.cxx
   TestVisibilityRayCaster.cxx)
 target_link_libraries(DualVisibilityCoreTests PRIVATE

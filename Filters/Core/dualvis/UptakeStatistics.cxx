@@ -1,0 +1,207 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "dualvis/UptakeStatistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dualvis
+{
+
+namespace
+{
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+// The linear part of the index-to-world map applied to an index offset.
+void OffsetToWorld(const ImageGrid& grid, double di, double dj, double dk, double out[3])
+{
+  const double* m = grid.IndexToWorld;
+  for (int r = 0; r < 3; ++r)
+  {
+    out[r] = m[4 * r] * di + m[4 * r + 1] * dj + m[4 * r + 2] * dk;
+  }
+}
+
+void PointOf(const ImageGrid& grid, long long index, double world[3])
+{
+  const long long nx = grid.Dimensions[0], ny = grid.Dimensions[1];
+  const double ijk[3] = { static_cast<double>(index % nx), static_cast<double>((index / nx) % ny),
+    static_cast<double>(index / (nx * ny)) };
+  grid.ToWorld(ijk, world);
+}
+
+// A region without a finite voxel: no SUV statistics; nothing reaches any threshold.
+void SetNoFiniteVoxel(UptakeStatistics& s, const UptakeSettings& settings)
+{
+  s.SUVmax = s.SUVmean = s.SUVpeak = s.MTVSUVmean = NaN;
+  s.MTVThresholdSUV =
+    settings.ThresholdMode == MTVThresholdMode::AbsoluteSUV ? settings.Threshold : NaN;
+  s.MTVVoxelCount = 0;
+  s.MTVML = s.TLG = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    s.SUVmaxPosition[a] = s.SUVpeakCentre[a] = NaN;
+  }
+}
+} // namespace
+
+std::string UptakeSettings::Check() const
+{
+  std::ostringstream why;
+  if (!std::isfinite(this->Threshold))
+  {
+    why << "the MTV threshold " << this->Threshold << " is not a number";
+  }
+  else if (this->ThresholdMode == MTVThresholdMode::PercentOfSUVmax &&
+    !(this->Threshold > 0.0 && this->Threshold <= 100.0))
+  {
+    why << "the MTV threshold " << this->Threshold << " % of SUVmax is outside (0, 100]";
+  }
+  else if (!(this->PeakRadius >= 0.0) || !std::isfinite(this->PeakRadius))
+  {
+    why << "the SUVpeak sphere radius " << this->PeakRadius << " mm is negative or not finite";
+  }
+  return why.str();
+}
+
+double VoxelVolumeML(const ImageGrid& grid)
+{
+  const double* m = grid.IndexToWorld;
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  return std::abs(det) / 1000.0;
+}
+
+std::vector<std::array<int, 3>> SphereOffsets(const ImageGrid& grid, double radius)
+{
+  // |offset index on axis r| <= radius x |row r of the world-to-index map| (Cauchy-Schwarz).
+  int reach[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    const double* w = grid.WorldToIndex + 4 * r;
+    reach[r] =
+      static_cast<int>(std::ceil(radius * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])));
+  }
+  // A centre on the sphere's surface counts (a relative tolerance for rounding: 7 mm voxels
+  // and a 7 mm radius take the six neighbours).
+  const double limit = radius * radius * (1.0 + 1e-12);
+  std::vector<std::array<int, 3>> offsets;
+  for (int k = -reach[2]; k <= reach[2]; ++k)
+  {
+    for (int j = -reach[1]; j <= reach[1]; ++j)
+    {
+      for (int i = -reach[0]; i <= reach[0]; ++i)
+      {
+        double d[3];
+        OffsetToWorld(grid, i, j, k, d);
+        if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= limit)
+        {
+          offsets.push_back({ i, j, k });
+        }
+      }
+    }
+  }
+  return offsets;
+}
+
+UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid, const double* suv,
+  const std::vector<long long>& region, const UptakeSettings& settings)
+{
+  UptakeStatistics s;
+  s.VoxelVolumeML = VoxelVolumeML(grid);
+  s.VoxelCount = static_cast<long long>(region.size());
+  s.RegionVolumeML = s.VoxelCount * s.VoxelVolumeML;
+  const std::vector<std::array<int, 3>> sphere = SphereOffsets(grid, settings.PeakRadius);
+  s.SphereVoxelCount = static_cast<long long>(sphere.size());
+
+  // SUVmax (the first voxel in region order where several share it) and SUVmean.
+  long long finite = 0, hottest = -1;
+  double sum = 0.0;
+  for (long long index : region)
+  {
+    const double v = suv[index];
+    if (!std::isfinite(v))
+    {
+      ++s.NonFiniteVoxelCount;
+      continue;
+    }
+    ++finite;
+    sum += v;
+    if (hottest < 0 || v > suv[hottest])
+    {
+      hottest = index;
+    }
+  }
+  if (finite == 0)
+  {
+    SetNoFiniteVoxel(s, settings);
+    return s;
+  }
+  s.SUVmax = suv[hottest];
+  s.SUVmean = sum / static_cast<double>(finite);
+  PointOf(grid, hottest, s.SUVmaxPosition);
+
+  // SUVpeak: the sphere at every finite voxel of the region; not cut to the region.
+  const int nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
+  const long long slice = static_cast<long long>(nx) * ny;
+  double bestMean = -std::numeric_limits<double>::infinity();
+  long long bestCentre = -1, bestCount = 0;
+  for (long long index : region)
+  {
+    if (!std::isfinite(suv[index]))
+    {
+      continue;
+    }
+    const int ci = static_cast<int>(index % nx), cj = static_cast<int>((index / nx) % ny),
+              ck = static_cast<int>(index / slice);
+    double sphereSum = 0.0;
+    long long count = 0;
+    for (const auto& o : sphere)
+    {
+      const int i = ci + o[0], j = cj + o[1], k = ck + o[2];
+      if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz)
+      {
+        continue;
+      }
+      const double v = suv[i + nx * (j + static_cast<long long>(ny) * k)];
+      if (std::isfinite(v))
+      {
+        sphereSum += v;
+        ++count;
+      }
+    }
+    const double mean = sphereSum / static_cast<double>(count); // count >= 1: the centre
+    if (mean > bestMean)
+    {
+      bestMean = mean;
+      bestCentre = index;
+      bestCount = count;
+    }
+  }
+  s.SUVpeak = bestMean;
+  s.SUVpeakVoxelCount = bestCount;
+  PointOf(grid, bestCentre, s.SUVpeakCentre);
+
+  // MTV and TLG.
+  s.MTVThresholdSUV = settings.ThresholdMode == MTVThresholdMode::PercentOfSUVmax
+    ? settings.Threshold / 100.0 * s.SUVmax
+    : settings.Threshold;
+  double mtvSum = 0.0;
+  for (long long index : region)
+  {
+    const double v = suv[index];
+    if (std::isfinite(v) && v >= s.MTVThresholdSUV)
+    {
+      mtvSum += v;
+      ++s.MTVVoxelCount;
+    }
+  }
+  s.MTVML = s.MTVVoxelCount * s.VoxelVolumeML;
+  s.MTVSUVmean = s.MTVVoxelCount ? mtvSum / static_cast<double>(s.MTVVoxelCount) : NaN;
+  s.TLG = s.MTVVoxelCount ? s.MTVSUVmean * s.MTVML : 0.0;
+  return s;
+}
+
+} // namespace dualvis
