@@ -3,7 +3,8 @@
 set(classes
   vtkDualVisibilityHistogramFilter
   vtkPETCTPhantomSource
-  vtkPETCTTransferFunctionPresets)
+  vtkPETCTTransferFunctionPresets
+  vtkUptakeStatisticsFilter)
 
 set(sources
   dualvisHistogramTable.cxx

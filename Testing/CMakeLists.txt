@@ -19,11 +19,12 @@ target_compile_options(DualVisibilityTestHelpers PRIVATE ${DUALVISIBILITY_WARNIN
 
 add_executable(DualVisibilityFiltersTests
   Cxx/TestPETCTPhantomSource.cxx
-  Cxx/TestDualVisibilityHistogramFilter.cxx)
+  Cxx/TestDualVisibilityHistogramFilter.cxx
+  Cxx/TestUptakeStatisticsFilter.cxx)
 target_link_libraries(DualVisibilityFiltersTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-  VTK::RenderingCore GTest::gtest_main)
+  VTK::CommonTransforms VTK::RenderingCore GTest::gtest_main)
 target_compile_options(DualVisibilityFiltersTests PRIVATE ${DUALVISIBILITY_WARNINGS})
 gtest_discover_tests(DualVisibilityFiltersTests
   DISCOVERY_MODE PRE_TEST

@@ -1,0 +1,547 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkUptakeStatisticsFilter.h"
+
+#include "dualvis/HistogramSettings.h" // Invert4x4, Determinant4x4
+#include "dualvis/UptakeStatistics.h"
+#include "dualvisImageGrid.h"
+#include "dualvisPipeline.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTransform.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkUptakeStatisticsFilter);
+vtkCxxSetObjectMacro(vtkUptakeStatisticsFilter, ROIMatrix, vtkMatrix4x4);
+
+namespace
+{
+using Regions = std::map<long long, std::vector<long long>>; // label -> PET point indices
+
+// The SUV array of @a pet, or nullptr with @a why set.
+vtkDataArray* FindSUVArray(vtkImageData* pet, const char* name, std::string& why)
+{
+  vtkPointData* pd = pet->GetPointData();
+  vtkAbstractArray* array = name ? pd->GetAbstractArray(name) : pd->GetScalars();
+  const std::string shown = name ? std::string("'") + name + "'" : "(the active point scalars)";
+  if (!array)
+  {
+    why = name ? "the PET has no point array " + shown + " (SUVArrayName)"
+               : "the PET has no SUV array: no active point scalars (set SUVArrayName)";
+    return nullptr;
+  }
+  auto* data = vtkDataArray::SafeDownCast(array);
+  const std::string named = array->GetName() ? array->GetName() : "";
+  if (!data)
+  {
+    why = "the PET's SUV array '" + named + "' is a " + array->GetClassName() + ", not numbers";
+    return nullptr;
+  }
+  if (data->GetNumberOfComponents() != 1)
+  {
+    why = "the PET's SUV array '" + named + "' has " +
+      std::to_string(data->GetNumberOfComponents()) + " components; one SUV per voxel is needed";
+    return nullptr;
+  }
+  if (data->GetNumberOfTuples() != pet->GetNumberOfPoints())
+  {
+    why = "the PET's SUV array '" + named + "' does not have one value per point";
+    return nullptr;
+  }
+  return data;
+}
+
+// The label array of @a labelMap (the active scalars, else "Label"), checked; nullptr with
+// @a why set.
+vtkDataArray* FindLabelArray(vtkImageData* labelMap, const char* name, std::string& why)
+{
+  vtkPointData* pd = labelMap->GetPointData();
+  vtkAbstractArray* array = name
+    ? pd->GetAbstractArray(name)
+    : (pd->GetScalars() ? pd->GetScalars() : pd->GetAbstractArray("Label"));
+  auto* data = vtkDataArray::SafeDownCast(array);
+  if (!data)
+  {
+    why = array ? std::string("the label map's array '") + array->GetName() + "' is not numeric"
+                : std::string("the label map has no label array (") +
+        (name ? std::string("'") + name + "'" : "no active point scalars and no 'Label'") + ")";
+    return nullptr;
+  }
+  const std::string named = data->GetName() ? data->GetName() : "";
+  if (data->GetNumberOfComponents() != 1 ||
+    data->GetNumberOfTuples() != labelMap->GetNumberOfPoints())
+  {
+    why = "the label map's array '" + named + "' must have one component and one value per point";
+    return nullptr;
+  }
+  for (vtkIdType i = 0; i < data->GetNumberOfTuples(); ++i)
+  {
+    const double v = data->GetComponent(i, 0);
+    if (!std::isfinite(v) || v < 0.0 || v != std::floor(v))
+    {
+      std::ostringstream text;
+      text << "the label map's array '" << named << "' holds " << v << " at point " << i
+           << ": labels must be whole numbers, 0 (no structure) or positive";
+      why = text.str();
+      return nullptr;
+    }
+  }
+  return data;
+}
+
+// Label value -> name from the label map's field data (see the class documentation).
+std::map<long long, std::string> LabelNames(vtkImageData* labelMap)
+{
+  std::map<long long, std::string> names;
+  vtkFieldData* fd = labelMap->GetFieldData();
+  auto* text = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("LabelNames")) : nullptr;
+  if (!text)
+  {
+    return names;
+  }
+  vtkDataArray* values = fd->GetArray("LabelValues");
+  const bool paired = values && values->GetNumberOfTuples() == text->GetNumberOfValues();
+  for (vtkIdType i = 0; i < text->GetNumberOfValues(); ++i)
+  {
+    const long long label = paired ? static_cast<long long>(values->GetComponent(i, 0)) : i + 1;
+    names[label] = text->GetValue(i);
+  }
+  return names;
+}
+
+// The nearest label-map point to continuous index @a q; false beyond half a voxel outside.
+bool NearestPoint(const double q[3], const int dims[3], vtkIdType& point)
+{
+  long long ijk[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    ijk[a] = static_cast<long long>(std::floor(q[a] + 0.5));
+    if (ijk[a] < 0 || ijk[a] >= dims[a])
+    {
+      return false;
+    }
+  }
+  point = ijk[0] + dims[0] * (ijk[1] + static_cast<long long>(dims[1]) * ijk[2]);
+  return true;
+}
+
+// Every PET point into the region of its label (label map) or into region 0 (no label map),
+// where @a inBox says it counts. Returns how many PET points fell inside the label map.
+long long SortIntoRegions(const dualvis::ImageGrid& pet, vtkImageData* labelMap,
+  vtkDataArray* labels, const dualvis::ImageGrid& labelGrid, const double* worldToBox,
+  const double* bounds, Regions& regions)
+{
+  const int* d = pet.Dimensions;
+  const dualvis::IndexMap toLabel = dualvis::IndexMap::Between(pet, labelGrid);
+  long long overlapping = 0;
+  long long index = 0;
+  for (int k = 0; k < d[2]; ++k)
+  {
+    for (int j = 0; j < d[1]; ++j)
+    {
+      for (int i = 0; i < d[0]; ++i, ++index)
+      {
+        if (worldToBox)
+        {
+          const double ijk[3] = { double(i), double(j), double(k) };
+          double w[3];
+          pet.ToWorld(ijk, w);
+          bool inside = true;
+          for (int r = 0; r < 3 && inside; ++r)
+          {
+            const double* m = worldToBox + 4 * r;
+            const double b = m[0] * w[0] + m[1] * w[1] + m[2] * w[2] + m[3];
+            inside = b >= bounds[2 * r] && b <= bounds[2 * r + 1];
+          }
+          if (!inside)
+          {
+            continue;
+          }
+        }
+        if (!labelMap)
+        {
+          regions[0].push_back(index);
+          continue;
+        }
+        double q[3];
+        toLabel.Apply(i, j, k, q);
+        vtkIdType point;
+        if (NearestPoint(q, labelGrid.Dimensions, point))
+        {
+          ++overlapping;
+          const long long label = static_cast<long long>(labels->GetComponent(point, 0));
+          if (label > 0)
+          {
+            regions[label].push_back(index);
+          }
+        }
+      }
+    }
+  }
+  return overlapping;
+}
+
+// The table's columns, in order.
+struct Columns
+{
+  vtkNew<vtkStringArray> Region;
+  vtkNew<vtkIntArray> Label;
+  vtkNew<vtkIdTypeArray> Voxels, NonFinite, PeakVoxels, MTVVoxels;
+  vtkNew<vtkDoubleArray> VoxelVolume, RegionVolume, SUVmax, SUVmean, SUVpeak, MTVThreshold, MTV,
+    MTVMean, TLG, MaxPosition, PeakCentre;
+
+  Columns()
+  {
+    this->Region->SetName("Region");
+    this->Label->SetName("Label");
+    this->Voxels->SetName("Voxels");
+    this->NonFinite->SetName("Non-finite voxels");
+    this->VoxelVolume->SetName("Voxel volume (mL)");
+    this->RegionVolume->SetName("Region volume (mL)");
+    this->SUVmax->SetName("SUVmax");
+    this->SUVmean->SetName("SUVmean");
+    this->SUVpeak->SetName("SUVpeak");
+    this->PeakVoxels->SetName("SUVpeak voxels");
+    this->MTVThreshold->SetName("MTV threshold (SUV)");
+    this->MTVVoxels->SetName("MTV voxels");
+    this->MTV->SetName("MTV (mL)");
+    this->MTVMean->SetName("MTV SUVmean");
+    this->TLG->SetName("TLG (SUV mL)");
+    this->MaxPosition->SetName("SUVmax position (mm)");
+    this->MaxPosition->SetNumberOfComponents(3);
+    this->PeakCentre->SetName("SUVpeak centre (mm)");
+    this->PeakCentre->SetNumberOfComponents(3);
+  }
+
+  void Add(const std::string& name, long long label, const dualvis::UptakeStatistics& s)
+  {
+    this->Region->InsertNextValue(name);
+    this->Label->InsertNextValue(static_cast<int>(label));
+    this->Voxels->InsertNextValue(s.VoxelCount);
+    this->NonFinite->InsertNextValue(s.NonFiniteVoxelCount);
+    this->VoxelVolume->InsertNextValue(s.VoxelVolumeML);
+    this->RegionVolume->InsertNextValue(s.RegionVolumeML);
+    this->SUVmax->InsertNextValue(s.SUVmax);
+    this->SUVmean->InsertNextValue(s.SUVmean);
+    this->SUVpeak->InsertNextValue(s.SUVpeak);
+    this->PeakVoxels->InsertNextValue(s.SUVpeakVoxelCount);
+    this->MTVThreshold->InsertNextValue(s.MTVThresholdSUV);
+    this->MTVVoxels->InsertNextValue(s.MTVVoxelCount);
+    this->MTV->InsertNextValue(s.MTVML);
+    this->MTVMean->InsertNextValue(s.MTVSUVmean);
+    this->TLG->InsertNextValue(s.TLG);
+    this->MaxPosition->InsertNextTuple(s.SUVmaxPosition);
+    this->PeakCentre->InsertNextTuple(s.SUVpeakCentre);
+  }
+
+  void AddTo(vtkTable* table)
+  {
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ this->Region, this->Label,
+           this->Voxels, this->NonFinite, this->VoxelVolume, this->RegionVolume, this->SUVmax,
+           this->SUVmean, this->SUVpeak, this->PeakVoxels, this->MTVThreshold, this->MTVVoxels,
+           this->MTV, this->MTVMean, this->TLG, this->MaxPosition, this->PeakCentre })
+    {
+      table->AddColumn(a);
+    }
+  }
+};
+
+template <class ArrayT, class T>
+void AddField(vtkTable* table, const char* name, T value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  table->GetFieldData()->AddArray(a);
+}
+} // namespace
+
+vtkUptakeStatisticsFilter::vtkUptakeStatisticsFilter()
+  : PeakRadius(dualvis::UptakeSettings::PeakSphereRadius1mL)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkUptakeStatisticsFilter::~vtkUptakeStatisticsFilter()
+{
+  this->SetSUVArrayName(nullptr);
+  this->SetLabelArrayName(nullptr);
+  this->SetROIMatrix(nullptr);
+}
+
+vtkMTimeType vtkUptakeStatisticsFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ROIMatrix)
+  {
+    t = std::max(t, this->ROIMatrix->GetMTime());
+  }
+  return t;
+}
+
+int vtkUptakeStatisticsFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkUptakeStatisticsFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  dualvis::RequestWholeExtents(inputVector, 2);
+  return 1;
+}
+
+void vtkUptakeStatisticsFilter::Refuse(vtkTable* output, const std::string& reason)
+{
+  this->InvalidReason = reason;
+  vtkErrorMacro(<< "Uptake statistics refused: " << reason << ".");
+  output->Initialize();
+  AddField<vtkStringArray>(output, "InvalidReason", reason);
+}
+
+std::string vtkUptakeStatisticsFilter::WorldToBox(double worldToBox[16])
+{
+  vtkNew<vtkTransform> boxToWorld; // PostMultiply off: each call acts before the previous
+  boxToWorld->Translate(this->ROIPosition);
+  boxToWorld->RotateZ(this->ROIRotation[2]);
+  boxToWorld->RotateX(this->ROIRotation[0]);
+  boxToWorld->RotateY(this->ROIRotation[1]);
+  boxToWorld->Scale(this->ROIScale);
+  if (this->ROIMatrix)
+  {
+    boxToWorld->Concatenate(this->ROIMatrix);
+  }
+  const double* m = boxToWorld->GetMatrix()->GetData();
+  const double det = dualvis::Determinant4x4(m);
+  if (!std::isfinite(det))
+  {
+    return "the ROI box placement (ROIMatrix, ROIPosition, ROIRotation, ROIScale) is not finite";
+  }
+  if (det == 0.0 || !dualvis::Invert4x4(m, worldToBox))
+  {
+    return "the ROI box placement is singular (a zero ROIScale, or ROIMatrix): the box has no "
+           "volume; use empty ROIBounds (min > max) to count nothing";
+  }
+  return "";
+}
+
+int vtkUptakeStatisticsFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  vtkImageData* pet = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* labelMap = inputVector[1]->GetNumberOfInformationObjects()
+    ? vtkImageData::GetData(inputVector[1], 0)
+    : nullptr;
+  this->InvalidReason.clear();
+  output->Initialize();
+
+  // The settings, the PET, its SUV array and grid.
+  dualvis::UptakeSettings settings;
+  settings.ThresholdMode = this->ThresholdMode == THRESHOLD_PERCENT_OF_MAX
+    ? dualvis::MTVThresholdMode::PercentOfSUVmax
+    : dualvis::MTVThresholdMode::AbsoluteSUV;
+  settings.Threshold = this->Threshold;
+  settings.PeakRadius = this->PeakRadius;
+  std::string why = settings.Check();
+  if (!why.empty())
+  {
+    this->Refuse(output, why);
+    return 1;
+  }
+  if (!pet || pet->GetNumberOfPoints() == 0)
+  {
+    this->Refuse(output, "no PET: connect a non-empty image to input port 0");
+    return 1;
+  }
+  vtkDataArray* suvArray = FindSUVArray(pet, this->SUVArrayName, why);
+  if (!suvArray)
+  {
+    this->Refuse(output, why);
+    return 1;
+  }
+  auto* units = vtkStringArray::SafeDownCast(pet->GetFieldData()->GetAbstractArray("Units"));
+  if (units && units->GetNumberOfValues() > 0 && units->GetValue(0) != "g/ml" &&
+    units->GetValue(0) != "cm2/ml")
+  {
+    vtkWarningMacro(<< "The PET's Units are '" << units->GetValue(0)
+                    << "', not SUV (g/ml or cm2/ml): the statistics are in those units.");
+  }
+  dualvis::ImageGrid petGrid, labelGrid;
+  if (!dualvis::MakeImageGrid(pet, petGrid))
+  {
+    this->Refuse(output,
+      "the PET's grid cannot be inverted (a zero spacing or a singular "
+      "direction matrix)");
+    return 1;
+  }
+  vtkDataArray* labels = nullptr;
+  if (labelMap)
+  {
+    if (labelMap->GetNumberOfPoints() == 0)
+    {
+      this->Refuse(output, "the label map (input 1) is empty");
+      return 1;
+    }
+    labels = FindLabelArray(labelMap, this->LabelArrayName, why);
+    if (!labels)
+    {
+      this->Refuse(output, why);
+      return 1;
+    }
+    if (!dualvis::MakeImageGrid(labelMap, labelGrid))
+    {
+      this->Refuse(output,
+        "the label map's grid cannot be inverted (a zero spacing or a "
+        "singular direction matrix)");
+      return 1;
+    }
+  }
+  double worldToBox[16];
+  if (this->ROIEnabled)
+  {
+    why = this->WorldToBox(worldToBox);
+    if (!why.empty())
+    {
+      this->Refuse(output, why);
+      return 1;
+    }
+  }
+
+  // The regions, then one row each.
+  Regions regions;
+  const long long overlapping = SortIntoRegions(petGrid, labelMap, labels, labelGrid,
+    this->ROIEnabled ? worldToBox : nullptr, this->ROIBounds, regions);
+  std::map<long long, std::string> names;
+  if (labelMap)
+  {
+    if (overlapping == 0)
+    {
+      vtkWarningMacro(<< "The label map does not overlap the PET: no PET voxel centre lies in "
+                         "it (check both grids' origin and direction).");
+    }
+    names = LabelNames(labelMap);
+    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+    {
+      const long long label = static_cast<long long>(labels->GetComponent(i, 0));
+      if (label > 0 && !regions.count(label))
+      {
+        regions[label]; // present in the label map, but at no PET voxel counted
+      }
+    }
+    for (const auto& named : names)
+    {
+      if (named.first > 0)
+      {
+        regions[named.first];
+      }
+    }
+    if (regions.empty())
+    {
+      vtkWarningMacro(<< "The label map holds no label (every value is 0): no rows.");
+    }
+  }
+  else
+  {
+    regions[0];
+  }
+
+  std::vector<double> suv(static_cast<size_t>(suvArray->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < suvArray->GetNumberOfTuples(); ++i)
+  {
+    suv[i] = suvArray->GetComponent(i, 0);
+  }
+  Columns columns;
+  long long sphereVoxels = 0, nonFinite = 0;
+  std::vector<std::string> emptyRegions;
+  for (const auto& region : regions)
+  {
+    const long long label = region.first;
+    std::string name = this->ROIEnabled ? "ROI box" : "whole image";
+    if (labelMap)
+    {
+      const auto named = names.find(label);
+      name = named != names.end() ? named->second : "label " + std::to_string(label);
+    }
+    const dualvis::UptakeStatistics s =
+      dualvis::ComputeUptakeStatistics(petGrid, suv.data(), region.second, settings);
+    sphereVoxels = s.SphereVoxelCount;
+    nonFinite += s.NonFiniteVoxelCount;
+    if (s.VoxelCount == s.NonFiniteVoxelCount)
+    {
+      emptyRegions.push_back(name);
+    }
+    columns.Add(name, label, s);
+  }
+  columns.AddTo(output);
+  AddField<vtkStringArray>(output, "ThresholdMode",
+    this->ThresholdMode == THRESHOLD_PERCENT_OF_MAX ? "percent of SUVmax" : "SUV");
+  AddField<vtkDoubleArray>(output, "Threshold", this->Threshold);
+  AddField<vtkDoubleArray>(output, "SUVpeak radius (mm)", this->PeakRadius);
+  AddField<vtkIdTypeArray>(output, "SUVpeak sphere voxels", sphereVoxels);
+
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro(<< nonFinite << " NaN or infinite SUV voxel(s) in the regions were left out "
+                    << "(column \"Non-finite voxels\").");
+  }
+  if (!emptyRegions.empty())
+  {
+    std::ostringstream list;
+    for (size_t i = 0; i < emptyRegions.size(); ++i)
+    {
+      list << (i ? ", " : "") << "'" << emptyRegions[i] << "'";
+    }
+    vtkWarningMacro(<< "Empty region(s) " << list.str() << ": no finite PET voxel"
+                    << (this->ROIEnabled ? " in the ROI box" : "")
+                    << "; count 0 and NaN statistics.");
+  }
+  return 1;
+}
+
+void vtkUptakeStatisticsFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SUVArrayName: " << (this->SUVArrayName ? this->SUVArrayName : "(active scalars)")
+     << "\n";
+  os << indent << "LabelArrayName: "
+     << (this->LabelArrayName ? this->LabelArrayName : "(active scalars, else Label)") << "\n";
+  os << indent << "ThresholdMode: "
+     << (this->ThresholdMode == THRESHOLD_PERCENT_OF_MAX ? "percent of SUVmax" : "SUV") << "\n";
+  os << indent << "Threshold: " << this->Threshold << "\n";
+  os << indent << "PeakRadius: " << this->PeakRadius << "\n";
+  os << indent << "ROIEnabled: " << this->ROIEnabled << "\n";
+  os << indent << "ROIBounds: " << this->ROIBounds[0] << " " << this->ROIBounds[1] << " "
+     << this->ROIBounds[2] << " " << this->ROIBounds[3] << " " << this->ROIBounds[4] << " "
+     << this->ROIBounds[5] << "\n";
+  os << indent << "ROIMatrix: " << (this->ROIMatrix ? "set" : "(identity)") << "\n";
+  os << indent << "ROIPosition: " << this->ROIPosition[0] << " " << this->ROIPosition[1] << " "
+     << this->ROIPosition[2] << "\n";
+  os << indent << "ROIRotation: " << this->ROIRotation[0] << " " << this->ROIRotation[1] << " "
+     << this->ROIRotation[2] << "\n";
+  os << indent << "ROIScale: " << this->ROIScale[0] << " " << this->ROIScale[1] << " "
+     << this->ROIScale[2] << "\n";
+}

@@ -1,0 +1,160 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkUptakeStatisticsFilter
+ * @brief   SUVmax, SUVmean, SUVpeak, MTV and TLG of labels or of a cuboid, on the PET's grid.
+ *
+ * Input 0 is the PET in SUV (vtkImageData, one value per point; SUVArrayName, default the
+ * active scalars). Optional input 1 is a label map on any grid (unsigned short "Label" from
+ * the structure-set rasteriser, or any integer array; NIfTI/MetaImage label maps read as
+ * float are taken where every value is a whole number): each PET voxel takes the label of the
+ * label-map point nearest to its centre in world coordinates (both grids' origin, spacing and
+ * direction matrix), 0 beyond half a label voxel outside the label map. The region of a row:
+ * - with a label map, each label > 0 (one row per label, in increasing order, and a row for
+ *   every label the field data names even where it has no voxel);
+ * - with ROIEnabled, the voxels whose centres lie inside the ROI cuboid (ROIBounds in the box
+ *   frame, placed by ROIMatrix and ROIPosition / ROIRotation / ROIScale: the mapper's and the
+ *   Dual Visibility Volume display's parameterisation); with a label map too, each label
+ *   inside the box;
+ * - with neither, the whole PET image.
+ * The output vtkTable has one row per region with the columns "Region" (label name from the
+ * label map's field data, "label N", "ROI box" or "whole image"), "Label", "Voxels",
+ * "Non-finite voxels", "Voxel volume (mL)", "Region volume (mL)", "SUVmax", "SUVmean",
+ * "SUVpeak", "SUVpeak voxels", "MTV threshold (SUV)", "MTV voxels", "MTV (mL)",
+ * "MTV SUVmean", "TLG (SUV mL)", "SUVmax position (mm)" and "SUVpeak centre (mm)" (3
+ * components, world). The definitions are dualvis/UptakeStatistics.h's. Field data:
+ * "ThresholdMode", "Threshold", "SUVpeak radius (mm)", "SUVpeak sphere voxels".
+ *
+ * Label names: the label map's field data string array "LabelNames" with an integer array
+ * "LabelValues" of the same length (entry i names label LabelValues[i]); without
+ * "LabelValues", entry i names label i + 1.
+ *
+ * Refused with an error (an empty table whose field data "InvalidReason" says why): no PET,
+ * no SUV array, an array that is not numeric or has more than one component, a grid that
+ * cannot be inverted, settings dualvis::UptakeSettings::Check refuses, a singular or
+ * non-finite ROI matrix, a label array that is missing, not numeric, has several components,
+ * or holds a negative, non-integer or non-finite label. Warned, with rows kept: NaN or
+ * infinite SUVs (left out, counted per row), an empty region (count 0, NaN statistics), a label
+ * map that does not overlap the PET, a PET whose field data Units is not SUV ("g/ml" or
+ * "cm2/ml").
+ *
+ * @sa dualvis::ComputeUptakeStatistics, vtkDualVisibilityVolumeMapper (the same ROI box)
+ */
+#ifndef vtkUptakeStatisticsFilter_h
+#define vtkUptakeStatisticsFilter_h
+
+#include "DualVisibilityFiltersModule.h"
+#include "vtkTableAlgorithm.h"
+
+#include <string>
+
+class vtkMatrix4x4;
+
+class DUALVISIBILITYFILTERS_EXPORT vtkUptakeStatisticsFilter : public vtkTableAlgorithm
+{
+public:
+  static vtkUptakeStatisticsFilter* New();
+  vtkTypeMacro(vtkUptakeStatisticsFilter, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// MTV threshold modes.
+  enum ThresholdModes
+  {
+    THRESHOLD_SUV = 0,           ///< voxels with SUV >= Threshold
+    THRESHOLD_PERCENT_OF_MAX = 1 ///< voxels with SUV >= Threshold % of the region's SUVmax
+  };
+
+  /// The PET (port 0) and the optional label map (port 1).
+  void SetPETConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetLabelMapConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetLabelMapData(vtkDataObject* labelMap) { this->SetInputData(1, labelMap); }
+
+  ///@{
+  /// The PET's SUV point array. Default nullptr: the active point scalars.
+  vtkSetStringMacro(SUVArrayName);
+  vtkGetStringMacro(SUVArrayName);
+  ///@}
+
+  ///@{
+  /// The label map's point array. Default nullptr: the active point scalars, else "Label".
+  vtkSetStringMacro(LabelArrayName);
+  vtkGetStringMacro(LabelArrayName);
+  ///@}
+
+  ///@{
+  /// MTV threshold: an absolute SUV (THRESHOLD_SUV, the default) or a percentage of each
+  /// region's SUVmax. Threshold default 2.5 (SUV).
+  vtkSetClampMacro(ThresholdMode, int, THRESHOLD_SUV, THRESHOLD_PERCENT_OF_MAX);
+  vtkGetMacro(ThresholdMode, int);
+  void SetThresholdModeToSUV() { this->SetThresholdMode(THRESHOLD_SUV); }
+  void SetThresholdModeToPercentOfSUVmax() { this->SetThresholdMode(THRESHOLD_PERCENT_OF_MAX); }
+  vtkSetMacro(Threshold, double);
+  vtkGetMacro(Threshold, double);
+  ///@}
+
+  ///@{
+  /// SUVpeak's sphere radius in mm. Default 6.2035 (1 cm^3, PERCIST).
+  vtkSetMacro(PeakRadius, double);
+  vtkGetMacro(PeakRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The ROI cuboid. Off by default. ROIBounds (xmin, xmax, ymin, ymax, zmin, zmax) in the box
+   * frame, default +-0.5; min > max on an axis is an empty box. Box to world: world =
+   * Translate(ROIPosition) RotateZ RotateX RotateY (ROIRotation, degrees) Scale(ROIScale)
+   * ROIMatrix p, the Dual Visibility Volume display's placement after the mapper's
+   * SetROIMatrix (each the identity by default). A voxel counts where its centre is inside.
+   */
+  vtkSetMacro(ROIEnabled, bool);
+  vtkGetMacro(ROIEnabled, bool);
+  vtkBooleanMacro(ROIEnabled, bool);
+  vtkSetVector6Macro(ROIBounds, double);
+  vtkGetVector6Macro(ROIBounds, double);
+  virtual void SetROIMatrix(vtkMatrix4x4*);
+  vtkGetObjectMacro(ROIMatrix, vtkMatrix4x4);
+  vtkSetVector3Macro(ROIPosition, double);
+  vtkGetVector3Macro(ROIPosition, double);
+  vtkSetVector3Macro(ROIRotation, double);
+  vtkGetVector3Macro(ROIRotation, double);
+  vtkSetVector3Macro(ROIScale, double);
+  vtkGetVector3Macro(ROIScale, double);
+  ///@}
+
+  /// Why the last update's table is empty ("" when it is valid).
+  const char* GetInvalidReason() { return this->InvalidReason.c_str(); }
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkUptakeStatisticsFilter();
+  ~vtkUptakeStatisticsFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkUptakeStatisticsFilter(const vtkUptakeStatisticsFilter&) = delete;
+  void operator=(const vtkUptakeStatisticsFilter&) = delete;
+
+  /// Reports @a reason as an error and leaves @a output empty, saying why in its field data.
+  void Refuse(vtkTable* output, const std::string& reason);
+  /// World to box frame (row-major 4x4); "" or why the box cannot be used.
+  std::string WorldToBox(double worldToBox[16]);
+
+  char* SUVArrayName = nullptr;
+  char* LabelArrayName = nullptr;
+  int ThresholdMode = THRESHOLD_SUV;
+  double Threshold = 2.5;
+  double PeakRadius;
+  bool ROIEnabled = false;
+  double ROIBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+  vtkMatrix4x4* ROIMatrix = nullptr;
+  double ROIPosition[3] = { 0.0, 0.0, 0.0 };
+  double ROIRotation[3] = { 0.0, 0.0, 0.0 };
+  double ROIScale[3] = { 1.0, 1.0, 1.0 };
+  std::string InvalidReason;
+};
+
+#endif
