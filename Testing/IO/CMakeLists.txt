@@ -7,6 +7,7 @@ add_executable(DualVisibilityIOTests
   TestPETCTDICOMReader.cxx
   TestSTS001.cxx
   TestPatientFrameImageReader.cxx
+  TestUptakeSTS001.cxx
   dualvisTestDICOM.cxx)
 target_link_libraries(DualVisibilityIOTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::IO DualVisibility::Preprocessing DualVisibility::Filters
