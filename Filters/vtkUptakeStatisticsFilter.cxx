@@ -38,6 +38,7 @@ using Regions = std::map<long long, std::vector<long long>>; // label -> PET poi
 // The SUV array of @a pet, or nullptr with @a why set.
 vtkDataArray* FindSUVArray(vtkImageData* pet, const char* name, std::string& why)
 {
+  name = name && *name ? name : nullptr; // "" (ParaView's empty string): the active scalars
   vtkPointData* pd = pet->GetPointData();
   vtkAbstractArray* array = name ? pd->GetAbstractArray(name) : pd->GetScalars();
   const std::string shown = name ? std::string("'") + name + "'" : "(the active point scalars)";
@@ -72,6 +73,7 @@ vtkDataArray* FindSUVArray(vtkImageData* pet, const char* name, std::string& why
 // @a why set.
 vtkDataArray* FindLabelArray(vtkImageData* labelMap, const char* name, std::string& why)
 {
+  name = name && *name ? name : nullptr;
   vtkPointData* pd = labelMap->GetPointData();
   vtkAbstractArray* array = name
     ? pd->GetAbstractArray(name)

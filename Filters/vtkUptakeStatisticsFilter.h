@@ -70,13 +70,14 @@ public:
   void SetLabelMapData(vtkDataObject* labelMap) { this->SetInputData(1, labelMap); }
 
   ///@{
-  /// The PET's SUV point array. Default nullptr: the active point scalars.
+  /// The PET's SUV point array. Default nullptr (or ""): the active point scalars.
   vtkSetStringMacro(SUVArrayName);
   vtkGetStringMacro(SUVArrayName);
   ///@}
 
   ///@{
-  /// The label map's point array. Default nullptr: the active point scalars, else "Label".
+  /// The label map's point array. Default nullptr (or ""): the active point scalars, else
+  /// "Label".
   vtkSetStringMacro(LabelArrayName);
   vtkGetStringMacro(LabelArrayName);
   ///@}

@@ -21,6 +21,7 @@ from paraview import simple
 from .DualVisibilityFilters import vtkPETCTTransferFunctionPresets
 from .DualVisibilityRepresentation import (  # noqa: F401 (makes its classes known to Python)
     vtkDualVisibilityVolumeRepresentation, vtkVisibilityHistogramSource)
+from ._uptake import uptake_rows, uptake_statistics  # noqa: F401 (SUVmax, MTV ...: _uptake.py)
 
 REPRESENTATION = "Dual Visibility Volume"
 
