@@ -9,6 +9,7 @@ add_executable(DualVisibilityIOTests
   TestPatientFrameImageReader.cxx
   TestRTStructureSetReader.cxx
   TestSTS001StructureSet.cxx
+  TestUptakeSTS001.cxx
   dualvisTestDICOM.cxx
   dualvisTestStructureSet.cxx)
 target_link_libraries(DualVisibilityIOTests PRIVATE
