@@ -25,3 +25,7 @@ if (TARGET DualVisibility::IO)
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
 dualvis_add_gpu_benchmark(BenchmarkLevelOfDetail)
+# RT structure contours onto a grid: scanlines against the point test (issue 11).
+add_executable(BenchmarkContourRasterizer BenchmarkContourRasterizer.cxx)
+target_link_libraries(BenchmarkContourRasterizer PRIVATE DualVisibility::Core)
+target_compile_options(BenchmarkContourRasterizer PRIVATE ${DUALVISIBILITY_WARNINGS})

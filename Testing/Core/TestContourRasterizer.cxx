@@ -378,3 +378,54 @@ TEST(ContourRasterizer, PlanesOutsideTheGrid)
   EXPECT_NE(result[0].Warning.find("6 of its 10 contour planes lie outside"), std::string::npos)
     << result[0].Warning;
 }
+
+// The label map is filled a row at a time (scanlines); it must agree with the point test
+// (ContourStack::Inside) at every voxel centre: concave stars with holes, planes turning from
+// slice to slice, on an oblique grid whose rows cross several planes.
+TEST(ContourRasterizer, ScanlinesAgreeWithThePointTest)
+{
+  Structure stars;
+  for (int k = 0; k < 8; ++k)
+  {
+    Contour star, hole;
+    const double z = 1.5 * k, turn = 0.2 * k;
+    for (int p = 0; p < 22; ++p)
+    {
+      const double r = p % 2 ? 4.0 : 11.0, a = 2.0 * Pi * p / 22.0 + turn;
+      star.Points.insert(star.Points.end(), { r * std::cos(a), r * std::sin(a), z });
+    }
+    hole = Rectangle(-1.7, 1.3, -1.1, 2.1, z);
+    stars.Contours.push_back(star);
+    stars.Contours.push_back(hole);
+  }
+  const double a = 0.37, b = 0.61; // radians: Rz(a) Ry(b), so rows (axis i) climb in z
+  const double direction[9] = { std::cos(a) * std::cos(b), -std::sin(a), std::cos(a) * std::sin(b),
+    std::sin(a) * std::cos(b), std::cos(a), std::sin(a) * std::sin(b), -std::sin(b), 0.0,
+    std::cos(b) };
+  const int dims[3] = { 45, 41, 37 };
+  const double spacing[3] = { 0.61, 0.67, 0.73 }, origin[3] = { -12.3, -8.9, -6.1 };
+  ImageGrid grid;
+  ASSERT_TRUE(ImageGrid::FromGeometry(dims, origin, spacing, direction, grid));
+  std::vector<uint16_t> labels;
+  const auto result = RasterizeStructures({ stars }, grid, labels);
+  const ContourStack stack(stars, 1.0);
+  std::size_t inside = 0, disagreements = 0;
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const double index[3] = { double(i), double(j), double(k) };
+        double w[3];
+        grid.ToWorld(index, w);
+        const bool expected = stack.Inside(w);
+        inside += expected;
+        disagreements += expected != (labels[(std::size_t(k) * dims[1] + j) * dims[0] + i] == 1);
+      }
+    }
+  }
+  EXPECT_GT(inside, 3000u);
+  EXPECT_EQ(disagreements, 0u) << inside << " voxels inside by the point test";
+  EXPECT_EQ(result[0].Voxels, inside);
+}

@@ -197,28 +197,47 @@ std::vector<RasterizedStructure> RasterizeStructures(
     {
       continue;
     }
+    // Row by row: runs of voxels in one plane's slab, each filled as one scanline.
+    const double step[3] = { grid.IndexToWorld[0], grid.IndexToWorld[4], grid.IndexToWorld[8] };
+    const double offsetStep = Dot(step, stack.GetNormal());
+    std::vector<unsigned char> inside;
     for (int k = box[4]; k <= box[5]; ++k)
     {
       for (int j = box[2]; j <= box[3]; ++j)
       {
-        for (int i = box[0]; i <= box[1]; ++i)
+        const double index[3] = { 0.0, double(j), double(k) };
+        double origin[3];
+        grid.ToWorld(index, origin);
+        const double offset0 = Dot(origin, stack.GetNormal());
+        for (int first = box[0]; first <= box[1];)
         {
-          const double index[3] = { double(i), double(j), double(k) };
-          double world[3];
-          grid.ToWorld(index, world);
-          if (!stack.Inside(world))
+          const int plane = stack.PlaneAtOffset(offset0 + first * offsetStep);
+          int last = first;
+          while (last < box[1] && stack.PlaneAtOffset(offset0 + (last + 1) * offsetStep) == plane)
           {
-            continue;
+            ++last;
           }
-          uint16_t& label = labels[(static_cast<std::size_t>(k) * ny + j) * nx + i];
-          if (label != 0)
+          if (plane >= 0)
           {
-            RasterizedStructure& earlier = results[label - 1u];
-            --earlier.Voxels;
-            ++earlier.OverlapVoxels;
+            stack.InsideAlongLine(plane, origin, step, first, last, inside);
+            uint16_t* row = &labels[(static_cast<std::size_t>(k) * ny + j) * nx];
+            for (int i = first; i <= last; ++i)
+            {
+              if (!inside[static_cast<std::size_t>(i - first)])
+              {
+                continue;
+              }
+              if (row[i] != 0)
+              {
+                RasterizedStructure& earlier = results[row[i] - 1u];
+                --earlier.Voxels;
+                ++earlier.OverlapVoxels;
+              }
+              row[i] = result.Label;
+              ++result.Voxels;
+            }
           }
-          label = result.Label;
-          ++result.Voxels;
+          first = last + 1;
         }
       }
     }

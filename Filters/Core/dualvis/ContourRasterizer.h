@@ -4,7 +4,9 @@
 // C++ (no VTK). The inside rule is ContourStack's (dualvis/ContourStack.h): a voxel centre is
 // in a structure where it lies inside (even-odd) the contours of the nearest contour plane,
 // within that plane's slab. The grid may have any direction matrix: each centre is tested in
-// the contours' own plane frame.
+// the contours' own plane frame. The grid is filled a row at a time: each run of a row's
+// voxels in one plane's slab is one scanline (its crossings with the plane's edges found once),
+// which gives the point test's result (ContourStack::Inside) at every centre off an edge.
 #ifndef dualvis_ContourRasterizer_h
 #define dualvis_ContourRasterizer_h
 

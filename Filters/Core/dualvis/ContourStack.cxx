@@ -245,7 +245,11 @@ void ContourStack::ComputeSlabs()
 
 int ContourStack::PlaneAt(const double world[3]) const
 {
-  const double s = Dot(world, this->Normal);
+  return this->PlaneAtOffset(Dot(world, this->Normal));
+}
+
+int ContourStack::PlaneAtOffset(double s) const
+{
   // The last plane whose slab starts at or below s; slabs are sorted and do not overlap.
   const auto after = std::upper_bound(this->Planes.begin(), this->Planes.end(), s,
     [](double value, const Plane& plane) { return value < plane.Offset - plane.Below; });
@@ -272,6 +276,57 @@ bool ContourStack::InsidePlane(int index, const double world[3]) const
     }
   }
   return inside;
+}
+
+void ContourStack::InsideAlongLine(int index, const double origin[3], const double step[3],
+  int first, int last, std::vector<unsigned char>& inside) const
+{
+  inside.assign(static_cast<std::size_t>(std::max(0, last - first + 1)), 0);
+  const Plane& plane = this->Planes[static_cast<std::size_t>(index)];
+  const double au = Dot(origin, this->U), av = Dot(origin, this->V);
+  const double du = Dot(step, this->U), dv = Dot(step, this->V);
+  const double length2 = du * du + dv * dv;
+  if (!(length2 > 1e-24 * Dot(step, step)))
+  {
+    // The line runs along the normal: every point projects to the same place.
+    double p[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = origin[a] + first * step[a];
+    }
+    std::fill(inside.begin(), inside.end(), this->InsidePlane(index, p) ? 1 : 0);
+    return;
+  }
+  // Where the line A + t D crosses the edges: an edge crosses where its ends lie on strictly
+  // different sides (the same half-open rule as the point test, so a vertex touching the
+  // line counts twice or not at all).
+  std::vector<double> crossings;
+  for (const std::vector<double>& polygon : plane.Polygons)
+  {
+    const std::size_t n = polygon.size() / 2;
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++)
+    {
+      const double ua = polygon[2 * j] - au, va = polygon[2 * j + 1] - av;
+      const double ub = polygon[2 * i] - au, vb = polygon[2 * i + 1] - av;
+      const double sa = du * va - dv * ua, sb = du * vb - dv * ub;
+      if ((sa > 0.0) != (sb > 0.0))
+      {
+        const double f = sa / (sa - sb);
+        const double u = ua + f * (ub - ua), v = va + f * (vb - va);
+        crossings.push_back((u * du + v * dv) / length2);
+      }
+    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  std::size_t before = 0; // crossings at parameters below the point's
+  for (int i = first; i <= last; ++i)
+  {
+    while (before < crossings.size() && crossings[before] < i)
+    {
+      ++before;
+    }
+    inside[static_cast<std::size_t>(i - first)] = before % 2 ? 1 : 0;
+  }
 }
 
 double ContourStack::Volume() const

@@ -79,6 +79,8 @@ public:
 
   /// Index of the plane whose slab holds @a world's offset along the normal, -1 if none.
   int PlaneAt(const double world[3]) const;
+  /// The same for an offset along the normal (mm).
+  int PlaneAtOffset(double offset) const;
   /// Whether @a world is inside the contours of plane @a plane (even-odd, in the plane).
   bool InsidePlane(int plane, const double world[3]) const;
   /// The inside rule: PlaneAt, then InsidePlane.
@@ -87,6 +89,13 @@ public:
     const int plane = this->PlaneAt(world);
     return plane >= 0 && this->InsidePlane(plane, world);
   }
+
+  /// InsidePlane for the points origin + i x step, i = @a first ... @a last (all assumed in
+  /// plane @a plane's slab): @a inside[i - first] is 1 or 0. One scanline: the line's
+  /// crossings with the plane's edges are found once, so a row costs O(edges + points)
+  /// instead of O(edges x points). Agrees with InsidePlane except for points on an edge.
+  void InsideAlongLine(int plane, const double origin[3], const double step[3], int first, int last,
+    std::vector<unsigned char>& inside) const;
 
   /// The volume the rule gives in continuous space: sum of plane area x slab (mm3).
   double Volume() const;
