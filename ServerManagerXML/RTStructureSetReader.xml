@@ -9,7 +9,8 @@
       <Documentation short_help="Reads a DICOM RT Structure Set: contours and a label map">
         Reads the ROIs of a DICOM RT Structure Set. Output 0 (Contours): the contours in the
         patient frame (LPS, mm) as closed or open polylines, POINT contours as vertices; cell
-        data ROINumber and Label; field data ROIName, ROINumber, ROIColor, ContourVolume (mL).
+        data ROINumber and Label; field data LabelValues, LabelNames, LabelColors,
+        ROINumber, ContourVolume (mL).
         Output 1 (Label Map), with a Reference Grid: an unsigned short "Label" on the grid's
         points, 0 outside, i + 1 inside the i-th ROI (file order). A voxel centre is inside
         where it lies inside the contours (even-odd: holes) of the nearest contour plane,

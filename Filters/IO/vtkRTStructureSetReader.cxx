@@ -69,6 +69,41 @@ void AddDoubles(vtkFieldData* fd, const char* name, const std::vector<double>& v
   fd->AddArray(a);
 }
 
+// The label-map contract shared with the uptake statistics and the mapper's label ROI, one
+// tuple per ROI in file order: LabelValues (i + 1), LabelNames, LabelColors; and the ROIs'
+// own ROINumber and ROIInterpretedType.
+void AddLabelTable(vtkFieldData* fd, const std::vector<dualvis::Structure>& structures)
+{
+  vtkNew<vtkIntArray> values, numbers;
+  values->SetName("LabelValues");
+  numbers->SetName("ROINumber");
+  vtkNew<vtkStringArray> names, types;
+  names->SetName("LabelNames");
+  types->SetName("ROIInterpretedType");
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("LabelColors");
+  colors->SetNumberOfComponents(3);
+  for (std::size_t s = 0; s < structures.size(); ++s)
+  {
+    const dualvis::Structure& roi = structures[s];
+    values->InsertNextValue(static_cast<int>(s + 1));
+    numbers->InsertNextValue(roi.Number);
+    names->InsertNextValue(roi.Name);
+    types->InsertNextValue(roi.InterpretedType);
+    unsigned char rgb[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = static_cast<unsigned char>(std::lround(255.0 * roi.Color[c]));
+    }
+    colors->InsertNextTypedTuple(rgb);
+  }
+  fd->AddArray(values);
+  fd->AddArray(names);
+  fd->AddArray(colors);
+  fd->AddArray(numbers);
+  fd->AddArray(types);
+}
+
 std::string GridFrameOfReference(vtkImageData* grid)
 {
   auto* a =
@@ -328,34 +363,15 @@ void vtkRTStructureSetReader::FillContours(vtkPolyData* output)
 
   // Per ROI, in file order.
   vtkFieldData* fd = output->GetFieldData();
-  std::vector<std::string> names, types;
-  std::vector<double> roiNumbers, labelValues, volumes;
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetName("ROIColor");
-  colors->SetNumberOfComponents(3);
-  for (std::size_t s = 0; s < file.Structures.size(); ++s)
+  AddLabelTable(fd, file.Structures);
+  std::vector<double> volumes;
+  for (const dualvis::Structure& roi : file.Structures)
   {
-    const dualvis::Structure& roi = file.Structures[s];
-    names.push_back(roi.Name);
-    types.push_back(roi.InterpretedType);
-    roiNumbers.push_back(roi.Number);
-    labelValues.push_back(static_cast<double>(s + 1));
     const dualvis::ContourStack stack(roi, 1.0);
     // One plane alone has no thickness of its own (the label map's uses the grid's).
     volumes.push_back(stack.GetPlanes().size() == 1 ? std::numeric_limits<double>::quiet_NaN()
                                                     : stack.Volume() / 1000.0);
-    unsigned char rgb[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      rgb[c] = static_cast<unsigned char>(std::lround(255.0 * roi.Color[c]));
-    }
-    colors->InsertNextTypedTuple(rgb);
   }
-  AddStrings(fd, "ROIName", names);
-  AddDoubles(fd, "ROINumber", roiNumbers);
-  fd->AddArray(colors);
-  AddStrings(fd, "ROIInterpretedType", types);
-  AddDoubles(fd, "LabelValue", labelValues);
   AddDoubles(fd, "ContourVolume", volumes);
   AddStrings(fd, "ReferencedFrameOfReferenceUID", file.ReferencedFramesOfReference);
   AddString(fd, "StructureSetLabel", file.StructureSetLabel);
@@ -422,11 +438,7 @@ void vtkRTStructureSetReader::FillLabelMap(vtkImageData* grid, vtkImageData* out
     AddString(fd, "InvalidReason", mismatch);
   }
 
-  std::vector<std::string> names, types;
-  std::vector<double> numbers, values, volumes, counts, labelVolumes;
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetName("ROIColor");
-  colors->SetNumberOfComponents(3);
+  std::vector<double> volumes, counts, labelVolumes;
   const double* spacing = grid->GetSpacing();
   const double voxel = std::abs(spacing[0] * spacing[1] * spacing[2]);
   for (std::size_t s = 0; s < results.size(); ++s)
@@ -437,25 +449,11 @@ void vtkRTStructureSetReader::FillLabelMap(vtkImageData* grid, vtkImageData* out
     {
       vtkWarningMacro(<< "ROI " << roi.Number << " '" << roi.Name << "': " << r.Warning);
     }
-    names.push_back(roi.Name);
-    types.push_back(roi.InterpretedType);
-    numbers.push_back(roi.Number);
-    values.push_back(r.Label);
     volumes.push_back(r.ContourVolume / 1000.0);
     counts.push_back(static_cast<double>(r.Voxels));
     labelVolumes.push_back(r.Voxels * voxel / 1000.0);
-    unsigned char rgb[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      rgb[c] = static_cast<unsigned char>(std::lround(255.0 * roi.Color[c]));
-    }
-    colors->InsertNextTypedTuple(rgb);
   }
-  AddStrings(fd, "ROIName", names);
-  AddDoubles(fd, "ROINumber", numbers);
-  fd->AddArray(colors);
-  AddStrings(fd, "ROIInterpretedType", types);
-  AddDoubles(fd, "LabelValue", values);
+  AddLabelTable(fd, file.Structures);
   AddDoubles(fd, "ContourVolume", volumes);
   AddDoubles(fd, "VoxelCount", counts);
   AddDoubles(fd, "LabelVolume", labelVolumes);

@@ -26,8 +26,9 @@
  * Where ROIs overlap, the later ROI keeps the voxel (a warning says how many the earlier lost).
  * POINT and open contours are not areas: they have no voxels.
  *
- * Field data of both outputs, one tuple per ROI in file order: "ROIName", "ROINumber",
- * "ROIColor" (3 components, 0-255), "ROIInterpretedType", "LabelValue", "ContourVolume" (mL:
+ * Field data of both outputs, one tuple per ROI in file order: "LabelValues" (int, i + 1),
+ * "LabelNames" (the ROINames), "LabelColors" (3 components, 0-255, ROIDisplayColor; red where
+ * absent), "ROINumber" (int), "ROIInterpretedType", "ContourVolume" (mL:
  * the inside rule's volume in continuous space, sum of even-odd areas x slab), and of the set:
  * "ReferencedFrameOfReferenceUID", "StructureSetLabel". The label map adds "VoxelCount",
  * "LabelVolume" (mL: voxels x voxel volume) and "FrameOfReferenceCheck" (what the check of the

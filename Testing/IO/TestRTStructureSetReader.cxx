@@ -13,6 +13,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -178,11 +179,13 @@ TEST_F(RTStructureSet, ContoursAsPolyData)
   EXPECT_EQ(p[1], 10.0);
   EXPECT_EQ(p[2], 2.0);
 
-  EXPECT_EQ(FieldString(contours, "ROIName", 3), "Planned_but_empty");
+  EXPECT_EQ(FieldString(contours, "LabelNames", 3), "Planned_but_empty");
   EXPECT_EQ(FieldDouble(contours, "ROINumber", 1), 3);
   EXPECT_EQ(FieldString(contours, "ROIInterpretedType", 1), "ORGAN");
-  EXPECT_EQ(FieldDouble(contours, "LabelValue", 2), 3);
-  auto* colors = vtkUnsignedCharArray::SafeDownCast(contours->GetFieldData()->GetArray("ROIColor"));
+  EXPECT_EQ(FieldDouble(contours, "LabelValues", 2), 3);
+  EXPECT_TRUE(vtkIntArray::SafeDownCast(contours->GetFieldData()->GetArray("LabelValues")));
+  auto* colors =
+    vtkUnsignedCharArray::SafeDownCast(contours->GetFieldData()->GetArray("LabelColors"));
   ASSERT_TRUE(colors);
   EXPECT_EQ(colors->GetComponent(0, 1), 255);
   EXPECT_EQ(colors->GetComponent(0, 0), 0);
@@ -233,7 +236,9 @@ TEST_F(RTStructureSet, LabelMapOnAReferenceGrid)
   EXPECT_EQ(FieldDouble(labels, "VoxelCount", 0), 4 * 336);
   EXPECT_NEAR(FieldDouble(labels, "LabelVolume", 0), 4 * 336 * 2 / 1000.0, 1e-12);
   EXPECT_EQ(FieldDouble(labels, "VoxelCount", 3), 0);
-  EXPECT_EQ(FieldString(labels, "ROIName", 1), "Nodes");
+  EXPECT_EQ(FieldString(labels, "LabelNames", 1), "Nodes");
+  EXPECT_EQ(FieldDouble(labels, "LabelValues", 1), 2);
+  EXPECT_EQ(FieldDouble(labels, "ROINumber", 1), 3);
   EXPECT_EQ(FieldString(labels, "FrameOfReferenceCheck"), std::string("the same: ") + Frame);
   EXPECT_EQ(FieldString(labels, "InvalidReason"), "(absent)");
   EXPECT_TRUE(messages->HasWarning("'Planned_but_empty': it has no contours"))

@@ -76,8 +76,9 @@ label_ml = int((label == 1).sum()) * spacing[0] * spacing[1] * spacing[2] / 1000
 check(labels.GetNumberOfPoints() == 198 * 202 * 59, "the label map is not on the CT grid")
 check(abs(label_ml - contour_ml) < 0.05 * contour_ml,
       "label %.2f mL against the contours' %.2f mL" % (label_ml, contour_ml))
-check(labels.GetFieldData().GetAbstractArray("ROIName").GetValue(0) == "GTV_Mass_PET",
-      "no ROIName in the label map's field data")
+check(labels.GetFieldData().GetAbstractArray("LabelNames").GetValue(0) == "GTV_Mass_PET",
+      "no LabelNames in the label map's field data")
+check(labels.GetFieldData().GetArray("LabelValues").GetValue(0) == 1, "LabelValues[0] is not 1")
 frame_check = labels.GetFieldData().GetAbstractArray("FrameOfReferenceCheck").GetValue(0)
 check(frame_check.startswith("the same"), "frame check: %s" % frame_check)
 info = rtstruct.GetDataInformation(1).GetPointDataInformation().GetArrayInformation("Label")
