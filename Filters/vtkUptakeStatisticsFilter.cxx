@@ -10,6 +10,7 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -471,11 +472,25 @@ int vtkUptakeStatisticsFilter::RequestData(
     regions[0];
   }
 
-  std::vector<double> suv(static_cast<size_t>(suvArray->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < suvArray->GetNumberOfTuples(); ++i)
+  // Float and double SUVs are read where they lie; other types are copied as double.
+  auto* floats = vtkFloatArray::FastDownCast(suvArray);
+  auto* doubles = vtkDoubleArray::FastDownCast(suvArray);
+  std::vector<double> copy;
+  if (!floats && !doubles)
   {
-    suv[i] = suvArray->GetComponent(i, 0);
+    copy.resize(static_cast<size_t>(suvArray->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < suvArray->GetNumberOfTuples(); ++i)
+    {
+      copy[i] = suvArray->GetComponent(i, 0);
+    }
   }
+  auto compute = [&](const std::vector<long long>& region)
+  {
+    return floats
+      ? dualvis::ComputeUptakeStatistics(petGrid, floats->GetPointer(0), region, settings)
+      : dualvis::ComputeUptakeStatistics(
+          petGrid, doubles ? doubles->GetPointer(0) : copy.data(), region, settings);
+  };
   Columns columns;
   long long sphereVoxels = 0, nonFinite = 0;
   std::vector<std::string> emptyRegions;
@@ -488,8 +503,7 @@ int vtkUptakeStatisticsFilter::RequestData(
       const auto named = names.find(label);
       name = named != names.end() ? named->second : "label " + std::to_string(label);
     }
-    const dualvis::UptakeStatistics s =
-      dualvis::ComputeUptakeStatistics(petGrid, suv.data(), region.second, settings);
+    const dualvis::UptakeStatistics s = compute(region.second);
     sphereVoxels = s.SphereVoxelCount;
     nonFinite += s.NonFiniteVoxelCount;
     if (s.VoxelCount == s.NonFiniteVoxelCount)

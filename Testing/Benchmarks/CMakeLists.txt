@@ -25,3 +25,15 @@ if (TARGET DualVisibility::IO)
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
 dualvis_add_gpu_benchmark(BenchmarkLevelOfDetail)
+
+# Uptake statistics on the real STS_001 PET (a synthetic one where it is absent).
+add_executable(BenchmarkUptakeStatistics BenchmarkUptakeStatistics.cxx)
+target_link_libraries(BenchmarkUptakeStatistics PRIVATE
+  DualVisibility::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_options(BenchmarkUptakeStatistics PRIVATE ${DUALVISIBILITY_WARNINGS})
+if (TARGET DualVisibility::IO)
+  target_link_libraries(BenchmarkUptakeStatistics PRIVATE
+    DualVisibility::IO DualVisibility::Preprocessing)
+  target_compile_definitions(BenchmarkUptakeStatistics PRIVATE DUALVISIBILITY_HAVE_IO
+    "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
+endif ()

@@ -527,3 +527,33 @@ TEST(UptakeStatisticsFilter, BadInputIsRefusedWithItsReason)
   EXPECT_TRUE(messages->HasWarning("Units are 'BQML', not SUV")) << messages->Summary();
   EXPECT_EQ(f6->GetOutput()->GetNumberOfRows(), 1);
 }
+
+// Float SUVs are read in place, double ones too, other types copied: the same rows.
+TEST(UptakeStatisticsFilter, SUVArraysOfAnyNumericTypeGiveTheSameRows)
+{
+  auto pet = MakePET(10, 4.0, Origin, [](const double* p) { return std::round(TwoBalls(p)); });
+  auto labels =
+    MakeLabels(pet, [](const double* p) { return Distance(p, Centre1) <= 12.0 ? 1 : 0; });
+  std::vector<std::vector<double>> results;
+  for (int type : { VTK_FLOAT, VTK_DOUBLE, VTK_SHORT })
+  {
+    vtkSmartPointer<vtkDataArray> suv;
+    suv.TakeReference(vtkDataArray::CreateDataArray(type));
+    suv->DeepCopy(pet->GetPointData()->GetScalars());
+    suv->SetName("SUV");
+    vtkNew<vtkImageData> typed;
+    typed->CopyStructure(pet);
+    typed->GetPointData()->SetScalars(suv);
+    vtkNew<vtkUptakeStatisticsFilter> filter;
+    filter->SetInputData(0, typed);
+    filter->SetLabelMapData(labels);
+    filter->Update();
+    vtkTable* t = filter->GetOutput();
+    ASSERT_EQ(t->GetNumberOfRows(), 1) << filter->GetInvalidReason();
+    results.push_back({ Cell(t, "Voxels", 0), Cell(t, "SUVmax", 0), Cell(t, "SUVmean", 0),
+      Cell(t, "SUVpeak", 0), Cell(t, "MTV voxels", 0), Cell(t, "TLG (SUV mL)", 0) });
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(results[0], results[2]);
+  EXPECT_EQ(results[0][1], 8.0);
+}

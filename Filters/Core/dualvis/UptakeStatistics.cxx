@@ -106,7 +106,10 @@ std::vector<std::array<int, 3>> SphereOffsets(const ImageGrid& grid, double radi
   return offsets;
 }
 
-UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid, const double* suv,
+namespace
+{
+template <class Value>
+UptakeStatistics Compute(const ImageGrid& grid, const Value* suv,
   const std::vector<long long>& region, const UptakeSettings& settings)
 {
   UptakeStatistics s;
@@ -202,6 +205,19 @@ UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid, const double* su
   s.MTVSUVmean = s.MTVVoxelCount ? mtvSum / static_cast<double>(s.MTVVoxelCount) : NaN;
   s.TLG = s.MTVVoxelCount ? s.MTVSUVmean * s.MTVML : 0.0;
   return s;
+}
+} // namespace
+
+UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid, const double* suv,
+  const std::vector<long long>& region, const UptakeSettings& settings)
+{
+  return Compute(grid, suv, region, settings);
+}
+
+UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid, const float* suv,
+  const std::vector<long long>& region, const UptakeSettings& settings)
+{
+  return Compute(grid, suv, region, settings);
 }
 
 } // namespace dualvis

@@ -94,10 +94,13 @@ DUALVISIBILITYCORE_EXPORT std::vector<std::array<int, 3>> SphereOffsets(
 DUALVISIBILITYCORE_EXPORT double VoxelVolumeML(const ImageGrid& grid);
 
 /// The statistics of the region @a region (flat point indices i + nx (j + ny k) into
-/// @a suv, each once, any order) of the SUV image @a suv (nx ny nz values, point order) on @a grid.
-/// The settings must pass Check(). An empty region gives VoxelCount 0 and NaN statistics.
+/// @a suv, each once, any order) of the SUV image @a suv (nx ny nz values, point order) on
+/// @a grid. The settings must pass Check(). An empty region gives VoxelCount 0 and NaN
+/// statistics. (Two overloads, so that a float PET is read where it lies, not copied.)
 DUALVISIBILITYCORE_EXPORT UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid,
   const double* suv, const std::vector<long long>& region, const UptakeSettings& settings);
+DUALVISIBILITYCORE_EXPORT UptakeStatistics ComputeUptakeStatistics(const ImageGrid& grid,
+  const float* suv, const std::vector<long long>& region, const UptakeSettings& settings);
 
 } // namespace dualvis
 
