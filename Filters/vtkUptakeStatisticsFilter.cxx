@@ -155,6 +155,10 @@ long long SortIntoRegions(const dualvis::ImageGrid& pet, vtkImageData* labelMap,
   const dualvis::IndexMap toLabel = dualvis::IndexMap::Between(pet, labelGrid);
   long long overlapping = 0;
   long long index = 0;
+  if (!labelMap && !worldToBox)
+  {
+    regions[0].reserve(static_cast<size_t>(d[0]) * d[1] * d[2]); // the whole image
+  }
   for (int k = 0; k < d[2]; ++k)
   {
     for (int j = 0; j < d[1]; ++j)

@@ -108,6 +108,96 @@ std::vector<std::array<int, 3>> SphereOffsets(const ImageGrid& grid, double radi
 
 namespace
 {
+// The sphere as rows along i: for each (j, k) offset the run of i offsets it holds (the
+// sphere is convex, so each row is one run; SphereOffsets lists them k, j, i ascending).
+struct SphereRow
+{
+  int J, K, First, Last;
+};
+
+std::vector<SphereRow> RowsOf(const std::vector<std::array<int, 3>>& offsets)
+{
+  std::vector<SphereRow> rows;
+  for (const auto& o : offsets)
+  {
+    if (!rows.empty() && rows.back().J == o[1] && rows.back().K == o[2] &&
+      rows.back().Last + 1 == o[0])
+    {
+      rows.back().Last = o[0];
+    }
+    else
+    {
+      rows.push_back({ o[1], o[2], o[0], o[0] });
+    }
+  }
+  return rows;
+}
+
+// Prefix sums of the finite values along each image row (j, k), made when a sphere first
+// reaches the row: a row's run then costs two reads, not one per voxel. The count of finite
+// values is kept only for rows that hold a NaN or an infinity (elsewhere it is the run's
+// length), so the common row costs 8 bytes a voxel.
+template <class Value>
+class RowPrefixSums
+{
+public:
+  RowPrefixSums(const ImageGrid& grid, const Value* suv)
+    : Suv(suv)
+    , Nx(grid.Dimensions[0])
+    , Ny(grid.Dimensions[1])
+    , Rows(static_cast<size_t>(grid.Dimensions[1]) * grid.Dimensions[2])
+  {
+  }
+
+  /// Adds the sum and count of the finite values at i = first .. last of row (j, k).
+  void Run(int j, int k, int first, int last, double& sum, long long& count)
+  {
+    Row& row = this->Rows[j + static_cast<size_t>(this->Ny) * k];
+    if (row.Sums.empty())
+    {
+      this->Fill(j, k, row);
+    }
+    sum += row.Sums[last + 1] - row.Sums[first];
+    count += row.Counts.empty() ? last - first + 1 : row.Counts[last + 1] - row.Counts[first];
+  }
+
+private:
+  struct Row
+  {
+    std::vector<double> Sums;
+    std::vector<int> Counts; // empty: every value of the row is finite
+  };
+
+  void Fill(int j, int k, Row& row) const
+  {
+    const Value* values =
+      this->Suv + static_cast<long long>(this->Nx) * (j + static_cast<long long>(this->Ny) * k);
+    row.Sums.assign(this->Nx + 1, 0.0);
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const double v = values[i];
+      const bool finite = std::isfinite(v);
+      row.Sums[i + 1] = row.Sums[i] + (finite ? v : 0.0);
+      if (!finite && row.Counts.empty())
+      {
+        row.Counts.resize(this->Nx + 1);
+        for (int c = 0; c <= i; ++c)
+        {
+          row.Counts[c] = c; // all finite before i
+        }
+      }
+      if (!row.Counts.empty())
+      {
+        row.Counts[i + 1] = row.Counts[i] + (finite ? 1 : 0);
+      }
+    }
+  }
+
+  const Value* Suv;
+  int Nx, Ny;
+  std::vector<Row> Rows;
+};
+
 template <class Value>
 UptakeStatistics Compute(const ImageGrid& grid, const Value* suv,
   const std::vector<long long>& region, const UptakeSettings& settings)
@@ -149,6 +239,8 @@ UptakeStatistics Compute(const ImageGrid& grid, const Value* suv,
   // SUVpeak: the sphere at every finite voxel of the region; not cut to the region.
   const int nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
   const long long slice = static_cast<long long>(nx) * ny;
+  const std::vector<SphereRow> rows = RowsOf(sphere);
+  RowPrefixSums<Value> prefix(grid, suv);
   double bestMean = -std::numeric_limits<double>::infinity();
   long long bestCentre = -1, bestCount = 0;
   for (long long index : region)
@@ -161,18 +253,13 @@ UptakeStatistics Compute(const ImageGrid& grid, const Value* suv,
               ck = static_cast<int>(index / slice);
     double sphereSum = 0.0;
     long long count = 0;
-    for (const auto& o : sphere)
+    for (const SphereRow& r : rows)
     {
-      const int i = ci + o[0], j = cj + o[1], k = ck + o[2];
-      if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz)
+      const int j = cj + r.J, k = ck + r.K;
+      const int first = std::max(ci + r.First, 0), last = std::min(ci + r.Last, nx - 1);
+      if (j >= 0 && k >= 0 && j < ny && k < nz && first <= last)
       {
-        continue;
-      }
-      const double v = suv[i + nx * (j + static_cast<long long>(ny) * k)];
-      if (std::isfinite(v))
-      {
-        sphereSum += v;
-        ++count;
+        prefix.Run(j, k, first, last, sphereSum, count);
       }
     }
     const double mean = sphereSum / static_cast<double>(count); // count >= 1: the centre
