@@ -84,6 +84,12 @@ t.check(abs(rows[0]["SUVmax"] - max(hot)) < 1e-6, "label 1: SUVmax %g, expected 
 t.check(rows[0]["MTV voxels"] == sum(1 for v in hot if v >= 4.5), "label 1: MTV voxels")
 t.check(abs(rows[0]["SUVmean"] - sum(hot) / len(hot)) < 1e-6, "label 1: SUVmean")
 
+# A box of zero size (the widget's Scale 0 on an axis) holds nothing, as in the display.
+display.ROIScale = [display.ROIScale[0], 0.0, display.ROIScale[2]]
+rows = pv.uptake_rows(pv.uptake_statistics(pet, display=display))
+t.check(rows[0]["Voxels"] == 0 and math.isnan(rows[0]["SUVmax"]),
+        "zero-size box: %d voxels, SUVmax %g" % (rows[0]["Voxels"], rows[0]["SUVmax"]))
+
 # 4. The display without its box: the whole image.
 display.UseROI = 0
 rows = pv.uptake_rows(pv.uptake_statistics(pet, display=display))
