@@ -355,6 +355,18 @@ std::string vtkUptakeStatisticsFilter::WorldToBox(double worldToBox[16])
   return "";
 }
 
+// The checked inputs of one update.
+struct vtkUptakeStatisticsFilter::Inputs
+{
+  dualvis::UptakeSettings Settings;
+  vtkDataArray* SUV = nullptr;
+  vtkImageData* LabelMap = nullptr; // nullptr: no label map
+  vtkDataArray* Labels = nullptr;
+  dualvis::ImageGrid PETGrid, LabelGrid;
+  bool UseBox = false;
+  double WorldToBox[16];
+};
+
 int vtkUptakeStatisticsFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -365,30 +377,38 @@ int vtkUptakeStatisticsFilter::RequestData(
     : nullptr;
   this->InvalidReason.clear();
   output->Initialize();
-
-  // The settings, the PET, its SUV array and grid.
-  dualvis::UptakeSettings settings;
-  settings.ThresholdMode = this->ThresholdMode == THRESHOLD_PERCENT_OF_MAX
-    ? dualvis::MTVThresholdMode::PercentOfSUVmax
-    : dualvis::MTVThresholdMode::AbsoluteSUV;
-  settings.Threshold = this->Threshold;
-  settings.PeakRadius = this->PeakRadius;
-  std::string why = settings.Check();
+  Inputs in;
+  const std::string why = this->ReadInputs(pet, labelMap, in);
   if (!why.empty())
   {
     this->Refuse(output, why);
     return 1;
   }
+  this->FillTable(in, this->FindRegions(in), output);
+  return 1;
+}
+
+std::string vtkUptakeStatisticsFilter::ReadInputs(
+  vtkImageData* pet, vtkImageData* labelMap, Inputs& in)
+{
+  in.Settings.ThresholdMode = this->ThresholdMode == THRESHOLD_PERCENT_OF_MAX
+    ? dualvis::MTVThresholdMode::PercentOfSUVmax
+    : dualvis::MTVThresholdMode::AbsoluteSUV;
+  in.Settings.Threshold = this->Threshold;
+  in.Settings.PeakRadius = this->PeakRadius;
+  std::string why = in.Settings.Check();
+  if (!why.empty())
+  {
+    return why;
+  }
   if (!pet || pet->GetNumberOfPoints() == 0)
   {
-    this->Refuse(output, "no PET: connect a non-empty image to input port 0");
-    return 1;
+    return "no PET: connect a non-empty image to input port 0";
   }
-  vtkDataArray* suvArray = FindSUVArray(pet, this->SUVArrayName, why);
-  if (!suvArray)
+  in.SUV = FindSUVArray(pet, this->SUVArrayName, why);
+  if (!in.SUV)
   {
-    this->Refuse(output, why);
-    return 1;
+    return why;
   }
   auto* units = vtkStringArray::SafeDownCast(pet->GetFieldData()->GetAbstractArray("Units"));
   if (units && units->GetNumberOfValues() > 0 && units->GetValue(0) != "g/ml" &&
@@ -397,112 +417,104 @@ int vtkUptakeStatisticsFilter::RequestData(
     vtkWarningMacro(<< "The PET's Units are '" << units->GetValue(0)
                     << "', not SUV (g/ml or cm2/ml): the statistics are in those units.");
   }
-  dualvis::ImageGrid petGrid, labelGrid;
-  if (!dualvis::MakeImageGrid(pet, petGrid))
+  if (!dualvis::MakeImageGrid(pet, in.PETGrid))
   {
-    this->Refuse(output,
-      "the PET's grid cannot be inverted (a zero spacing or a singular "
-      "direction matrix)");
-    return 1;
+    return "the PET's grid cannot be inverted (a zero spacing or a singular direction matrix)";
   }
-  vtkDataArray* labels = nullptr;
   if (labelMap)
   {
     if (labelMap->GetNumberOfPoints() == 0)
     {
-      this->Refuse(output, "the label map (input 1) is empty");
-      return 1;
+      return "the label map (input 1) is empty";
     }
-    labels = FindLabelArray(labelMap, this->LabelArrayName, why);
-    if (!labels)
+    in.LabelMap = labelMap;
+    in.Labels = FindLabelArray(labelMap, this->LabelArrayName, why);
+    if (!in.Labels)
     {
-      this->Refuse(output, why);
-      return 1;
+      return why;
     }
-    if (!dualvis::MakeImageGrid(labelMap, labelGrid))
+    if (!dualvis::MakeImageGrid(labelMap, in.LabelGrid))
     {
-      this->Refuse(output,
-        "the label map's grid cannot be inverted (a zero spacing or a "
-        "singular direction matrix)");
-      return 1;
+      return "the label map's grid cannot be inverted (a zero spacing or a singular direction "
+             "matrix)";
     }
   }
-  double worldToBox[16];
-  if (this->ROIEnabled)
-  {
-    why = this->WorldToBox(worldToBox);
-    if (!why.empty())
-    {
-      this->Refuse(output, why);
-      return 1;
-    }
-  }
+  in.UseBox = this->ROIEnabled;
+  return in.UseBox ? this->WorldToBox(in.WorldToBox) : "";
+}
 
-  // The regions, then one row each.
+std::map<long long, std::vector<long long>> vtkUptakeStatisticsFilter::FindRegions(const Inputs& in)
+{
   Regions regions;
-  const long long overlapping = SortIntoRegions(petGrid, labelMap, labels, labelGrid,
-    this->ROIEnabled ? worldToBox : nullptr, this->ROIBounds, regions);
-  std::map<long long, std::string> names;
-  if (labelMap)
+  const long long overlapping = SortIntoRegions(in.PETGrid, in.LabelMap, in.Labels, in.LabelGrid,
+    in.UseBox ? in.WorldToBox : nullptr, this->ROIBounds, regions);
+  if (!in.LabelMap)
   {
-    if (overlapping == 0)
+    regions[0]; // the box or the whole image: one row, even when empty
+    return regions;
+  }
+  if (overlapping == 0)
+  {
+    vtkWarningMacro(<< "The label map does not overlap the PET: no PET voxel centre lies in "
+                       "it (check both grids' origin and direction).");
+  }
+  // A row for every label of the label map and every named one, even where no PET voxel
+  // counted takes it.
+  for (vtkIdType i = 0; i < in.Labels->GetNumberOfTuples(); ++i)
+  {
+    const long long label = static_cast<long long>(in.Labels->GetComponent(i, 0));
+    if (label > 0)
     {
-      vtkWarningMacro(<< "The label map does not overlap the PET: no PET voxel centre lies in "
-                         "it (check both grids' origin and direction).");
-    }
-    names = LabelNames(labelMap);
-    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
-    {
-      const long long label = static_cast<long long>(labels->GetComponent(i, 0));
-      if (label > 0 && !regions.count(label))
-      {
-        regions[label]; // present in the label map, but at no PET voxel counted
-      }
-    }
-    for (const auto& named : names)
-    {
-      if (named.first > 0)
-      {
-        regions[named.first];
-      }
-    }
-    if (regions.empty())
-    {
-      vtkWarningMacro(<< "The label map holds no label (every value is 0): no rows.");
+      regions[label];
     }
   }
-  else
+  for (const auto& named : LabelNames(in.LabelMap))
   {
-    regions[0];
+    if (named.first > 0)
+    {
+      regions[named.first];
+    }
   }
+  if (regions.empty())
+  {
+    vtkWarningMacro(<< "The label map holds no label (every value is 0): no rows.");
+  }
+  return regions;
+}
 
+void vtkUptakeStatisticsFilter::FillTable(
+  const Inputs& in, const std::map<long long, std::vector<long long>>& regions, vtkTable* output)
+{
   // Float and double SUVs are read where they lie; other types are copied as double.
-  auto* floats = vtkFloatArray::FastDownCast(suvArray);
-  auto* doubles = vtkDoubleArray::FastDownCast(suvArray);
+  auto* floats = vtkFloatArray::FastDownCast(in.SUV);
+  auto* doubles = vtkDoubleArray::FastDownCast(in.SUV);
   std::vector<double> copy;
   if (!floats && !doubles)
   {
-    copy.resize(static_cast<size_t>(suvArray->GetNumberOfTuples()));
-    for (vtkIdType i = 0; i < suvArray->GetNumberOfTuples(); ++i)
+    copy.resize(static_cast<size_t>(in.SUV->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < in.SUV->GetNumberOfTuples(); ++i)
     {
-      copy[i] = suvArray->GetComponent(i, 0);
+      copy[i] = in.SUV->GetComponent(i, 0);
     }
   }
   auto compute = [&](const std::vector<long long>& region)
   {
     return floats
-      ? dualvis::ComputeUptakeStatistics(petGrid, floats->GetPointer(0), region, settings)
+      ? dualvis::ComputeUptakeStatistics(in.PETGrid, floats->GetPointer(0), region, in.Settings)
       : dualvis::ComputeUptakeStatistics(
-          petGrid, doubles ? doubles->GetPointer(0) : copy.data(), region, settings);
+          in.PETGrid, doubles ? doubles->GetPointer(0) : copy.data(), region, in.Settings);
   };
+
+  const std::map<long long, std::string> names =
+    in.LabelMap ? LabelNames(in.LabelMap) : std::map<long long, std::string>();
   Columns columns;
   long long sphereVoxels = 0, nonFinite = 0;
   std::vector<std::string> emptyRegions;
   for (const auto& region : regions)
   {
     const long long label = region.first;
-    std::string name = this->ROIEnabled ? "ROI box" : "whole image";
-    if (labelMap)
+    std::string name = in.UseBox ? "ROI box" : "whole image";
+    if (in.LabelMap)
     {
       const auto named = names.find(label);
       name = named != names.end() ? named->second : "label " + std::to_string(label);
@@ -536,10 +548,8 @@ int vtkUptakeStatisticsFilter::RequestData(
       list << (i ? ", " : "") << "'" << emptyRegions[i] << "'";
     }
     vtkWarningMacro(<< "Empty region(s) " << list.str() << ": no finite PET voxel"
-                    << (this->ROIEnabled ? " in the ROI box" : "")
-                    << "; count 0 and NaN statistics.");
+                    << (in.UseBox ? " in the ROI box" : "") << "; count 0 and NaN statistics.");
   }
-  return 1;
 }
 
 void vtkUptakeStatisticsFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -46,8 +46,11 @@
 #include "DualVisibilityFiltersModule.h"
 #include "vtkTableAlgorithm.h"
 
+#include <map>
 #include <string>
+#include <vector>
 
+class vtkImageData;
 class vtkMatrix4x4;
 
 class DUALVISIBILITYFILTERS_EXPORT vtkUptakeStatisticsFilter : public vtkTableAlgorithm
@@ -139,6 +142,14 @@ private:
   vtkUptakeStatisticsFilter(const vtkUptakeStatisticsFilter&) = delete;
   void operator=(const vtkUptakeStatisticsFilter&) = delete;
 
+  struct Inputs; // the checked inputs of one update (in the .cxx)
+  /// The inputs of one update, checked: "" or why they cannot be used.
+  std::string ReadInputs(vtkImageData* pet, vtkImageData* labelMap, Inputs& in);
+  /// Label (0: the box or the whole image) -> its PET voxels; warns about the label map.
+  std::map<long long, std::vector<long long>> FindRegions(const Inputs& in);
+  /// One row per region, the field data, and the warnings about NaN and empty regions.
+  void FillTable(
+    const Inputs& in, const std::map<long long, std::vector<long long>>& regions, vtkTable* output);
   /// Reports @a reason as an error and leaves @a output empty, saying why in its field data.
   void Refuse(vtkTable* output, const std::string& reason);
   /// World to box frame (row-major 4x4); "" or why the box cannot be used.
