@@ -7,6 +7,7 @@ set(classes
 
 set(sources
   dualvisHistogramTable.cxx
+  dualvisLabelMapInput.cxx
   dualvisTransferFunctionCheck.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
@@ -14,6 +15,7 @@ set(nowrap_headers
   dualvisHistogramTable.h
   dualvisTransferFunctionCheck.h
   dualvisImageGrid.h
+  dualvisLabelMapInput.h
   dualvisParallel.h
   dualvisPipeline.h)
 

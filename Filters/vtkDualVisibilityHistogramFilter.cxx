@@ -8,6 +8,7 @@
 #include "dualvis/VisibilityRayCaster.h"
 #include "dualvisHistogramTable.h"
 #include "dualvisImageGrid.h"
+#include "dualvisLabelMapInput.h"
 #include "dualvisParallel.h"
 #include "dualvisPipeline.h"
 #include "dualvisTransferFunctionCheck.h"
@@ -196,13 +197,14 @@ public:
     }
   };
   VolumeEmptySpace Volumes[vtkDualVisibilityHistogramFilter::MaximumNumberOfVolumes];
+  dualvis::LabelMapCache Labels; // checked again only when the label map changes
 };
 
 //------------------------------------------------------------------------------
 vtkDualVisibilityHistogramFilter::vtkDualVisibilityHistogramFilter()
   : Internals(new vtkInternals)
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -225,7 +227,7 @@ vtkDualVisibilityHistogramFilter::~vtkDualVisibilityHistogramFilter()
 int vtkDualVisibilityHistogramFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  if (port == 1)
+  if (port >= 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
@@ -364,6 +366,48 @@ void vtkDualVisibilityHistogramFilter::GetROIBounds(double bounds[6])
   std::copy_n(this->Settings.GetROIBounds(), 6, bounds);
 }
 
+void vtkDualVisibilityHistogramFilter::SetCountedLabels(int count, const int* labels)
+{
+  std::vector<long long> values(labels, labels + std::max(count, 0));
+  if (std::any_of(values.begin(), values.end(), [](long long v) { return v < 0; }))
+  {
+    vtkErrorMacro(<< "Counted labels refused: labels are 0 or more.");
+    return;
+  }
+  if (this->Settings.SetCountedLabels(values))
+  {
+    this->Modified();
+  }
+}
+
+void vtkDualVisibilityHistogramFilter::AddCountedLabel(int label)
+{
+  std::vector<int> labels(
+    this->Settings.GetCountedLabels().begin(), this->Settings.GetCountedLabels().end());
+  labels.push_back(label);
+  this->SetCountedLabels(static_cast<int>(labels.size()), labels.data());
+}
+
+void vtkDualVisibilityHistogramFilter::RemoveAllCountedLabels()
+{
+  if (this->Settings.SetCountedLabels({}))
+  {
+    this->Modified();
+  }
+}
+
+int vtkDualVisibilityHistogramFilter::GetNumberOfCountedLabels()
+{
+  return static_cast<int>(this->Settings.GetCountedLabels().size());
+}
+
+int vtkDualVisibilityHistogramFilter::GetCountedLabel(int index)
+{
+  const auto& labels = this->Settings.GetCountedLabels();
+  return index >= 0 && index < static_cast<int>(labels.size()) ? static_cast<int>(labels[index])
+                                                               : -1;
+}
+
 vtkTable* vtkDualVisibilityHistogramFilter::GetHistogramTable()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(0));
@@ -408,7 +452,7 @@ int vtkDualVisibilityHistogramFilter::ProcessRequest(
 {
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
-    dualvis::RequestWholeExtents(inputVector, MaximumNumberOfVolumes); // rays reach anywhere
+    dualvis::RequestWholeExtents(inputVector, MaximumNumberOfVolumes + 1); // rays reach anywhere
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
@@ -582,6 +626,52 @@ int vtkDualVisibilityHistogramFilter::RequestData(
     }
   }
 
+  // The label map (issue 11): per-label slots, and what the whole histograms count.
+  dualvis::RegionHistograms regions;
+  const dualvis::PreparedLabelMap* labels = nullptr;
+  dualvis::LabelMap labelView;
+  if (vtkImageData* labelImage = vtkImageData::GetData(inputVector[2], 0))
+  {
+    labels = &this->Internals->Labels.Update(labelImage);
+    if (!labels->Problem.empty())
+    {
+      vtkErrorMacro(<< "The label map cannot be used: " << labels->Problem << ".");
+      return 0;
+    }
+    bool overlaps = false;
+    for (int m = 0; m < caster.GetNumberOfVolumes(); ++m)
+    {
+      overlaps = overlaps || labels->Overlaps(caster.GetVolume(m).Sampler.GetGrid());
+    }
+    if (!overlaps)
+    {
+      vtkWarningMacro(<< "The label map does not overlap the volumes: every sample is in no "
+                         "structure (label 0).");
+    }
+    regions.HasLabels = true;
+    regions.Labels = labels->Labels;
+    for (long long value : regions.Labels.Values)
+    {
+      regions.Counted.push_back(this->Settings.CountsLabel(value));
+    }
+    for (long long value : this->Settings.GetCountedLabels())
+    {
+      if (regions.Labels.SlotOf(value) < 0)
+      {
+        vtkWarningMacro(<< "Counted label " << value << " is not in the label map.");
+      }
+    }
+    labelView = labels->View();
+    caster.SetLabelMap(&labelView, regions.Labels.GetNumberOfSlots());
+  }
+  else if (!this->Settings.GetCountedLabels().empty())
+  {
+    vtkWarningMacro(<< "Counted labels are set but there is no label map: they are ignored.");
+  }
+  const bool wholeView = roi.Enabled || (labels && !this->Settings.GetCountedLabels().empty());
+  caster.SetWholeView(wholeView);
+  const int slots = caster.GetNumberOfSlots();
+
   caster.SetSampleDistance(this->SampleDistance);
   caster.SetEarlyRayTermination(this->EarlyRayTermination);
   caster.SetEmptySpaceSkipping(this->EmptySpaceSkipping);
@@ -602,7 +692,10 @@ int vtkDualVisibilityHistogramFilter::RequestData(
   PartialResult total;
   for (const auto& m : modalities)
   {
-    total.Histograms.emplace_back(m.Histogram.GetNumberOfBins());
+    for (int slot = 0; slot < slots; ++slot)
+    {
+      total.Histograms.emplace_back(m.Histogram.GetNumberOfBins());
+    }
   }
   std::mutex merge;
   float* pixels = rgba->GetPointer(0);
@@ -625,13 +718,15 @@ int vtkDualVisibilityHistogramFilter::RequestData(
   this->SkippedSteps = total.Statistics.SkippedSteps;
   this->SkippedSamples = total.Statistics.SkippedSamples;
 
+  dualvis::ComposeHistograms(total.Histograms, slots - (wholeView ? 1 : 0), wholeView,
+    modalities, regions);
   for (std::size_t m = 0; m < modalities.size(); ++m)
   {
-    modalities[m].Histogram = total.Histograms[m];
-    this->TotalVisibility[m] = total.Histograms[m].GetTotal();
+    this->TotalVisibility[m] = modalities[m].Histogram.GetTotal();
   }
   this->TotalAlpha = dualvis::FromFixedPoint(total.AlphaFixedPoint);
-  dualvis::FillHistogramTable(modalities, table);
+  dualvis::FillHistogramTable(
+    modalities, table, regions.HasLabels || wholeView ? &regions : nullptr);
   vtkNew<vtkDoubleArray> totalAlpha;
   totalAlpha->SetName("TotalAlpha");
   totalAlpha->InsertNextValue(this->TotalAlpha);
@@ -671,4 +766,10 @@ void vtkDualVisibilityHistogramFilter::PrintSelf(ostream& os, vtkIndent indent)
      << roi[4] << " " << roi[5] << "\n";
   os << indent << "ROIMatrix: " << this->ROIMatrix << "\n";
   os << indent << "ClippingPlanes: " << this->ClippingPlanes << "\n";
+  os << indent << "CountedLabels:";
+  for (long long label : this->Settings.GetCountedLabels())
+  {
+    os << " " << label;
+  }
+  os << (this->Settings.GetCountedLabels().empty() ? " all\n" : "\n");
 }

@@ -18,6 +18,15 @@
  * cut from drawing and counting; the ROI cuboid (axis-aligned bounds in a box frame, placed by
  * a box-to-world matrix) restricts counting only.
  *
+ * Label map (input port 2, optional; issue 11): a segmentation on its own grid (vtkImageData,
+ * one integer label per point, 0 = in no structure; dualvisLabelMapInput.h says what is
+ * accepted). Each counted sample's visibility also goes to the histogram of the label of its
+ * position's nearest label voxel (dualvis::NearestVoxel; outside the label grid: label 0),
+ * giving per-label columns; SetCountedLabels restricts the whole histograms to some labels.
+ * Where the ROI box or counted labels restrict the whole histograms, whole-view columns (what
+ * the clip planes keep) are added. A label map that cannot be used is an error; one that does
+ * not overlap the volumes is a warning (everything counts as label 0).
+ *
  * Output port 0: a vtkTable with the histogram contract (see dualvisHistogramTable.h: "bin",
  * "<N> value", "<N> visibility", "<N> visibility fraction"), field data "TotalAlpha" (sum of
  * the final alpha over all pixels) and "<N> total visibility". Output port 1: the composited
@@ -76,6 +85,22 @@ public:
   }
   void SetFirstVolumeData(vtkDataObject* data) { this->SetInputDataObject(0, data); }
   void SetSecondVolumeData(vtkDataObject* data) { this->SetInputDataObject(1, data); }
+  /// Port 2 (optional): the label map.
+  void SetLabelMapConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetLabelMapData(vtkDataObject* data) { this->SetInputDataObject(2, data); }
+  ///@}
+
+  ///@{
+  /**
+   * With a label map: the labels whose samples the whole histograms count ("CT visibility"
+   * etc.; the ROI box still applies). Per-label columns are there for every label either
+   * way. None set (the default): every label counts, 0 included. Negative labels are refused.
+   */
+  void SetCountedLabels(int count, const int* labels);
+  void AddCountedLabel(int label);
+  void RemoveAllCountedLabels();
+  int GetNumberOfCountedLabels();
+  int GetCountedLabel(int index);
   ///@}
 
   ///@{

@@ -9,6 +9,9 @@ set(shaders
   glsl/vtkDualVisibilityPointBounds.glsl
   glsl/vtkDualVisibilityRayInit.glsl
   glsl/vtkDualVisibilityAccumulate.glsl
+  glsl/vtkDualVisibilityLabelDeclarations.glsl
+  glsl/vtkDualVisibilityLabelRayInit.glsl
+  glsl/vtkDualVisibilityLabelSlot.glsl
   glsl/vtkDualVisibilitySkipDeclarations.glsl
   glsl/vtkDualVisibilitySkipRayInit.glsl
   glsl/vtkDualVisibilitySkipStep.glsl
@@ -29,11 +32,13 @@ vtk_module_add_module(DualVisibility::Rendering
   SOURCES         ${shader_sources}
                   dualvisEmptySpace.cxx
                   dualvisHistogramBuffer.cxx
+                  dualvisLabelTexture.cxx
                   dualvisLevelOfDetail.cxx
                   dualvisShaderHooks.cxx
   PRIVATE_HEADERS ${shader_headers}
                   dualvisEmptySpace.h
                   dualvisHistogramBuffer.h
+                  dualvisLabelTexture.h
                   dualvisLevelOfDetail.h
                   dualvisShaderHooks.h)
 vtk_module_compile_options(DualVisibility::Rendering

@@ -139,21 +139,34 @@ void ApplyLevelOfDetail(const LevelOfDetailFrame& frame, const std::vector<std::
   vtkFieldData* fields = table->GetFieldData();
   if (frame.Approximate())
   {
+    const auto startsWith = [](const std::string& text, const std::string& prefix)
+    { return text.compare(0, prefix.size(), prefix) == 0; };
     for (std::size_t m = 0; m < names.size(); ++m)
     {
-      if (auto* column = vtkDoubleArray::SafeDownCast(
-            table->GetColumnByName(VisibilityColumn(names[m]).c_str())))
+      // The whole, per-label and whole-view visibility columns and totals; not the fractions.
+      for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
       {
+        auto* column = vtkDoubleArray::SafeDownCast(table->GetColumn(c));
+        const std::string name = column && column->GetName() ? column->GetName() : "";
+        if (!startsWith(name, VisibilityColumn(names[m])) ||
+          startsWith(name, FractionColumn(names[m])))
+        {
+          continue;
+        }
         for (vtkIdType b = 0; b < column->GetNumberOfValues(); ++b)
         {
           column->SetValue(b, scale * column->GetValue(b));
         }
         column->Modified();
       }
-      if (auto* total = vtkDoubleArray::SafeDownCast(
-            fields->GetAbstractArray((names[m] + " total visibility").c_str())))
+      for (int f = 0; f < fields->GetNumberOfArrays(); ++f)
       {
-        total->SetValue(0, scale * total->GetValue(0));
+        auto* total = vtkDoubleArray::SafeDownCast(fields->GetAbstractArray(f));
+        if (total && total->GetName() &&
+          startsWith(total->GetName(), names[m] + " total visibility"))
+        {
+          total->SetValue(0, scale * total->GetValue(0));
+        }
       }
       if (totals)
       {

@@ -4,6 +4,9 @@
 
 #include "vtkDualVisibilityAccumulate.h"
 #include "vtkDualVisibilityDeclarations.h"
+#include "vtkDualVisibilityLabelDeclarations.h"
+#include "vtkDualVisibilityLabelRayInit.h"
+#include "vtkDualVisibilityLabelSlot.h"
 #include "vtkDualVisibilityPointBounds.h"
 #include "vtkDualVisibilityRayInit.h"
 #include "vtkDualVisibilitySkipDeclarations.h"
@@ -36,6 +39,14 @@ const std::string SystemTag = "//VTK::System::Dec";
 const std::string MatricesTag = "//VTK::Matrices::Init";
 const std::string BoundsTest = "if (dvInsidePointBounds(texPos))";
 const std::string AccumulateMarker = "if (dvAccumulate != 0)";
+const std::string LabelSlotMarker = "//DualVisibility::LabelSlot";
+const std::string LabelSampler = "uniform usampler3D dvLabelMap;";
+
+std::string Replaced(std::string text, const std::string& what, const std::string& with)
+{
+  const std::size_t at = text.find(what);
+  return at == std::string::npos ? text : text.replace(at, what.size(), with);
+}
 
 // Empty-space skipping: the end of VTK's ray set-up (after clipping has moved the ray's start
 // and end), the top of its ray loop, and the end of the shader.
@@ -77,7 +88,16 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
   {
     // The extension must follow #version directly, before any declaration.
     declarations += "#extension GL_ARB_shader_storage_buffer_object : require\n";
+    if (layout.Labels)
+    {
+      declarations += "#extension GL_ARB_shading_language_420pack : require\n";
+    }
     declarations += vtkDualVisibilityDeclarations;
+    if (layout.Labels)
+    {
+      declarations += Replaced(vtkDualVisibilityLabelDeclarations, LabelSampler,
+        "layout(binding = " + std::to_string(layout.LabelUnit) + ") " + LabelSampler);
+    }
   }
   if (layout.Skipping)
   {
@@ -91,9 +111,15 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
   property->AddFragmentShaderReplacement(SystemTag, false, declarations, false);
   if (layout.Histograms)
   {
-    property->AddFragmentShaderReplacement(MatricesTag, false, vtkDualVisibilityRayInit, false);
-    property->AddFragmentShaderReplacement(
-      CompositingLine, false, std::string(vtkDualVisibilityAccumulate) + CompositingLine, true);
+    std::string rayInit = vtkDualVisibilityRayInit;
+    std::string accumulate = vtkDualVisibilityAccumulate;
+    if (layout.Labels)
+    {
+      rayInit += vtkDualVisibilityLabelRayInit;
+      accumulate = Replaced(accumulate, LabelSlotMarker, vtkDualVisibilityLabelSlot);
+    }
+    property->AddFragmentShaderReplacement(MatricesTag, false, rayInit, false);
+    property->AddFragmentShaderReplacement(CompositingLine, false, accumulate + CompositingLine, true);
   }
   if (layout.MultiVolume)
   {
@@ -156,6 +182,12 @@ std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayou
       return "the compositing hook (VTK's line '" + CompositingLine + "') was found " +
         std::to_string(accumulations) + " times in VTK's ray-cast shader, expected " +
         std::to_string(inputs);
+    }
+    if (layout.Labels &&
+      (Count(source, "g_dvTexToLabel = dvWorldToLabel") != 1 ||
+        Count(source, "texelFetch(dvLabelMap") != inputs))
+    {
+      return "the label-map hooks (ray start and lookup) are not in VTK's ray-cast shader";
     }
   }
   if (layout.MultiVolume)

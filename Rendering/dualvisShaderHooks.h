@@ -22,11 +22,14 @@ struct ShaderHookLayout
   bool MultiVolume = false; ///< VTK's multi-volume shader (vtkMultiVolume with 2 inputs)
   bool Histograms = false;  ///< accumulate visibility (needs shader storage buffers)
   bool Skipping = false;    ///< empty-space skipping and tight ray bounds (dualvisEmptySpace.h)
+  bool Labels = false;      ///< a label map (with Histograms): per-label slots
+  int LabelUnit = -1;       ///< the texture unit the label map is bound at
 
   bool operator==(const ShaderHookLayout& o) const
   {
     return this->Inputs == o.Inputs && this->MultiVolume == o.MultiVolume &&
-      this->Histograms == o.Histograms && this->Skipping == o.Skipping;
+      this->Histograms == o.Histograms && this->Skipping == o.Skipping &&
+      this->Labels == o.Labels && this->LabelUnit == o.LabelUnit;
   }
   bool operator!=(const ShaderHookLayout& o) const { return !(*this == o); }
 };
@@ -37,7 +40,7 @@ public:
   /// Adds our replacements to @a property (post-substitution, so they see VTK's own code):
   /// always, in multi-volume mode, each input kept inside its point bounds; with histograms,
   /// the buffer declaration, the ROI frame at ray start and the accumulation before VTK's
-  /// compositing line; with skipping, the occupancy buffer, the tight ray bounds at ray start,
+  /// compositing line (with labels, the label lookup and its ray set-up); with skipping, the occupancy buffer, the tight ray bounds at ray start,
   /// the skip at the top of VTK's ray loop and the skip counter at the end.
   static void Install(vtkShaderProperty* property, const ShaderHookLayout& layout);
   static void Remove(vtkShaderProperty* property);

@@ -6,6 +6,9 @@
 #include "dualvisEmptySpace.h"
 #include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
+#include "dualvisImageGrid.h"
+#include "dualvisLabelMapInput.h"
+#include "dualvisLabelTexture.h"
 #include "dualvisLevelOfDetail.h"
 #include "dualvisShaderHooks.h"
 #include "dualvisTransferFunctionCheck.h"
@@ -72,6 +75,13 @@ struct vtkDualVisibilityVolumeMapper::Internals
   vtkWeakPointer<vtkShaderProperty> HookedProperty; // where our shader code is installed
   dualvis::ShaderHookLayout HookedLayout;           // what it is installed for
   std::vector<dualvis::ModalityHistogram> Modalities; // binning of the render being drawn
+  // Label map (issue 11): the input, its checked slots, their texture; this render's slots.
+  vtkSmartPointer<vtkImageData> LabelMap;
+  dualvis::LabelMapCache Labels;
+  dualvis::LabelTexture LabelTexture;
+  dualvis::RegionHistograms Regions; // labels and counted flags of the render being drawn
+  int LabelSlots = 1;                // slots per modality for labels (1 without a label map)
+  bool WholeView = false;            // a whole-view slot follows them
   bool ReachedGPURender = false;
   std::string InputProblem;     // found before VTK's own checks, for a render VTK refuses
   std::set<std::string> Warned; // reasons warned about once
@@ -254,6 +264,62 @@ double vtkDualVisibilityVolumeMapper::GetLastPixelsPerRay()
   return this->Internal->Frame.PixelsPerRay();
 }
 
+void vtkDualVisibilityVolumeMapper::SetLabelMap(vtkImageData* labels)
+{
+  if (this->Internal->LabelMap != labels)
+  {
+    this->Internal->LabelMap = labels;
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkDualVisibilityVolumeMapper::GetLabelMap()
+{
+  return this->Internal->LabelMap;
+}
+
+void vtkDualVisibilityVolumeMapper::SetCountedLabels(int count, const int* labels)
+{
+  std::vector<long long> values(labels, labels + std::max(count, 0));
+  if (std::any_of(values.begin(), values.end(), [](long long v) { return v < 0; }))
+  {
+    vtkErrorMacro(<< "Counted labels refused: labels are 0 or more.");
+    return;
+  }
+  if (this->Settings.SetCountedLabels(values))
+  {
+    this->Modified();
+  }
+}
+
+void vtkDualVisibilityVolumeMapper::AddCountedLabel(int label)
+{
+  std::vector<int> labels(
+    this->Settings.GetCountedLabels().begin(), this->Settings.GetCountedLabels().end());
+  labels.push_back(label);
+  this->SetCountedLabels(static_cast<int>(labels.size()), labels.data());
+}
+
+void vtkDualVisibilityVolumeMapper::RemoveAllCountedLabels()
+{
+  if (this->Settings.SetCountedLabels({}))
+  {
+    this->Modified();
+  }
+}
+
+int vtkDualVisibilityVolumeMapper::GetNumberOfCountedLabels()
+{
+  return static_cast<int>(this->Settings.GetCountedLabels().size());
+}
+
+int vtkDualVisibilityVolumeMapper::GetCountedLabel(int index)
+{
+  const auto& labels = this->Settings.GetCountedLabels();
+  return index >= 0 && index < static_cast<int>(labels.size()) ? static_cast<int>(labels[index])
+                                                               : -1;
+}
+
 vtkTable* vtkDualVisibilityVolumeMapper::GetHistogramTable()
 {
   return this->Internal->Table;
@@ -267,12 +333,17 @@ double vtkDualVisibilityVolumeMapper::GetTotalVisibility(int port)
 vtkMTimeType vtkDualVisibilityVolumeMapper::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->Internal->LabelMap)
+  {
+    t = std::max(t, this->Internal->LabelMap->GetMTime());
+  }
   return this->ROIMatrix ? std::max(t, this->ROIMatrix->GetMTime()) : t;
 }
 
 void vtkDualVisibilityVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internal->Buffer.Release(window);
+  this->Internal->LabelTexture.Release(window);
   this->Internal->Skipping.Release(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -606,24 +677,119 @@ std::string vtkDualVisibilityVolumeMapper::SetHistogramUniforms(
   return reason;
 }
 
+std::string vtkDualVisibilityVolumeMapper::PrepareLabels(
+  vtkShaderProperty* property, int inputs, bool& labels)
+{
+  Internals& internal = *this->Internal;
+  labels = false;
+  internal.Regions = dualvis::RegionHistograms();
+  internal.LabelSlots = 1;
+  vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
+  std::string reason;
+  if (internal.LabelMap)
+  {
+    const dualvis::PreparedLabelMap& prepared = internal.Labels.Update(internal.LabelMap);
+    if (!prepared.Problem.empty())
+    {
+      reason = "the label map cannot be used: " + prepared.Problem;
+    }
+    else
+    {
+      labels = true;
+      internal.Regions.HasLabels = true;
+      internal.Regions.Labels = prepared.Labels;
+      for (long long value : prepared.Labels.Values)
+      {
+        internal.Regions.Counted.push_back(this->Settings.CountsLabel(value));
+      }
+      internal.LabelSlots = prepared.Labels.GetNumberOfSlots();
+      // Warnings that do not make the numbers wrong, once each.
+      std::vector<std::string> notes;
+      bool overlaps = false;
+      for (int port = 0; port < inputs; ++port)
+      {
+        dualvis::ImageGrid grid;
+        auto* image = vtkImageData::SafeDownCast(this->GetTransformedInput(port));
+        overlaps = overlaps || (image && dualvis::MakeImageGrid(image, grid) && prepared.Overlaps(grid));
+      }
+      if (!overlaps && inputs > 0)
+      {
+        notes.push_back("The label map does not overlap the volumes: every sample is in no "
+                        "structure (label 0).");
+      }
+      for (long long value : this->Settings.GetCountedLabels())
+      {
+        if (prepared.Labels.SlotOf(value) < 0)
+        {
+          notes.push_back("Counted label " + std::to_string(value) + " is not in the label map.");
+        }
+      }
+      for (const std::string& note : notes)
+      {
+        if (internal.Warned.insert(note).second)
+        {
+          vtkWarningMacro(<< note);
+        }
+      }
+      float dims[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        dims[a] = static_cast<float>(prepared.Grid.Dimensions[a]);
+      }
+      uniforms->SetUniform3f("dvLabelDims", dims);
+      vtkNew<vtkMatrix4x4> worldToLabel;
+      worldToLabel->DeepCopy(prepared.Grid.WorldToIndex);
+      worldToLabel->Transpose(); // vtkUniforms uploads row-major elements; GLSL reads columns
+      uniforms->SetUniformMatrix("dvWorldToLabel", worldToLabel);
+    }
+  }
+  else if (!this->Settings.GetCountedLabels().empty())
+  {
+    const std::string note = "Counted labels are set but there is no label map: they are ignored.";
+    if (internal.Warned.insert(note).second)
+    {
+      vtkWarningMacro(<< note);
+    }
+  }
+  internal.WholeView =
+    this->Settings.GetROIEnabled() || (labels && !this->Settings.GetCountedLabels().empty());
+  uniforms->SetUniformi("dvSlots", internal.LabelSlots + (internal.WholeView ? 1 : 0));
+  uniforms->SetUniformi("dvWholeViewSlot", internal.WholeView ? internal.LabelSlots : -1);
+  return reason;
+}
+
 void vtkDualVisibilityVolumeMapper::FillTable(const std::vector<std::uint32_t>& words, int inputs)
 {
   Internals& internal = *this->Internal;
   internal.Table->Initialize();
   std::fill_n(internal.Totals, MaximumInputs, 0.0);
   const int bins = this->Settings.GetNumberOfBins();
+  const int slots = internal.LabelSlots + (internal.WholeView ? 1 : 0);
+  std::vector<dualvis::VisibilityHistogram> histograms;
   for (std::size_t m = 0; m < internal.Modalities.size() && static_cast<int>(m) < inputs; ++m)
   {
-    for (int b = 0; b < bins; ++b)
+    for (int s = 0; s < slots; ++s)
     {
-      const std::size_t w = 2 * (m * bins + b);
-      const std::uint64_t sum =
-        static_cast<std::uint64_t>(words[w]) | (static_cast<std::uint64_t>(words[w + 1]) << 32);
-      internal.Modalities[m].Histogram.AddFixedPoint(b, sum);
+      dualvis::VisibilityHistogram histogram(bins);
+      for (int b = 0; b < bins; ++b)
+      {
+        const std::size_t w = 2 * ((m * slots + s) * bins + b);
+        const std::uint64_t sum =
+          static_cast<std::uint64_t>(words[w]) | (static_cast<std::uint64_t>(words[w + 1]) << 32);
+        histogram.AddFixedPoint(b, sum);
+      }
+      histograms.push_back(histogram);
     }
+  }
+  internal.Modalities.resize(std::min<std::size_t>(internal.Modalities.size(), inputs));
+  dualvis::ComposeHistograms(
+    histograms, internal.LabelSlots, internal.WholeView, internal.Modalities, internal.Regions);
+  for (std::size_t m = 0; m < internal.Modalities.size(); ++m)
+  {
     internal.Totals[m] = internal.Modalities[m].Histogram.GetTotal();
   }
-  dualvis::FillHistogramTable(internal.Modalities, internal.Table);
+  dualvis::FillHistogramTable(internal.Modalities, internal.Table,
+    internal.Regions.HasLabels || internal.WholeView ? &internal.Regions : nullptr);
   std::vector<std::string> names; // exact fixed-point sums, scaled here to pixels (issue 9)
   for (const dualvis::ModalityHistogram& m : internal.Modalities)
   {
@@ -681,6 +847,15 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   layout.MultiVolume = multiMode;
   layout.Histograms = this->ComputeHistograms && supported;
   layout.Skipping = this->EmptySpaceSkipping && supported;
+  // --- Label map: its slots, and whether the hooks read it -----------------------------------
+  bool labels = false;
+  if (layout.Histograms)
+  {
+    const std::string labelProblem = this->PrepareLabels(shaderProperty, inputs, labels);
+    reason = reason.empty() ? labelProblem : reason;
+  }
+  layout.Labels = labels;
+  layout.LabelUnit = labels ? dualvis::LabelTexture::UnitFor(renWin) : -1;
   if (internal.HookedProperty &&
     (internal.HookedProperty != shaderProperty || internal.HookedLayout != layout))
   {
@@ -696,10 +871,13 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // --- Uniforms, and the buffer bound at block binding 0 -----------------------------------
+  const std::size_t slots =
+    static_cast<std::size_t>(internal.LabelSlots) + (internal.WholeView ? 1 : 0);
   const std::size_t words =
-    2 * static_cast<std::size_t>(MaximumInputs) * this->Settings.GetNumberOfBins();
+    2 * static_cast<std::size_t>(MaximumInputs) * slots * this->Settings.GetNumberOfBins();
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   bool prepared = false;
+  bool labelsBound = false;
   if (layout.Histograms)
   {
     // Every uniform is set on every render: VTK declares custom uniforms from what is set.
@@ -710,6 +888,13 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       reason = internal.Buffer.Prepare(renWin, words);
       prepared = true;
+    }
+    if (reason.empty() && labels)
+    {
+      const dualvis::PreparedLabelMap& map = internal.Labels.Update(internal.LabelMap);
+      reason = internal.LabelTexture.Bind(renWin, layout.LabelUnit, map.Slots.data(),
+        map.Grid.Dimensions, internal.Labels.GetVersion());
+      labelsBound = true;
     }
     uniforms->SetUniformi("dvAccumulate", reason.empty() ? 1 : 0);
   }
@@ -729,6 +914,10 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglDisable(GL_MULTISAMPLE);
     internal.RayCastSource.BeginFrame();
     this->Superclass::GPURender(ren, vol);
+  }
+  if (labelsBound)
+  {
+    internal.LabelTexture.Unbind();
   }
   // A render whose skipping assumed other opacity tables than VTK drew with may have skipped
   // visible samples: its histograms are invalid (and skipping stays off from now on).

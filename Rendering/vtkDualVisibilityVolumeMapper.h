@@ -19,6 +19,19 @@
  * table of the contract in dualvisHistogramTable.h (the same as the CPU reference,
  * vtkDualVisibilityHistogramFilter), and HistogramsUpdatedEvent is fired.
  *
+ * Label map (issue 11): SetLabelMap gives a segmentation on its own grid (vtkImageData, one
+ * integer label per point, 0 = in no structure; not drawn). It is uploaded as an unsigned
+ * integer 3D texture and read nearest-neighbour at each sample's world position through the
+ * label grid's own index-to-world map (origin, spacing, direction matrix), by the rule of
+ * dualvis::NearestVoxel that the CPU reference uses too. Each counted sample also adds its
+ * visibility to the histogram of its label (per-label columns); SetCountedLabels restricts
+ * the whole histograms to some labels; where the ROI box or counted labels restrict them,
+ * whole-view columns (what the clip planes keep) are added. The label map is placed in world
+ * coordinates, as the ROI box is: vtkVolume matrices do not move it. A label map that cannot
+ * be used (dualvisLabelMapInput.h: not integer, NaN, negative, more than 32 structures)
+ * makes the histograms invalid, naming why; one that does not overlap the volumes is a
+ * warning (everything counts as label 0, which is right).
+ *
  * Region of interest: the standard mapper clipping planes (AddClippingPlane, at most 8) cut
  * what they remove from drawing and counting; the ROI cuboid (bounds in a box frame placed by
  * a box-to-world matrix) restricts counting only.
@@ -74,6 +87,7 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkMatrix4x4;
 class vtkMultiVolume;
 class vtkShaderProperty;
@@ -182,6 +196,28 @@ public:
 
   ///@{
   /**
+   * The label map (not drawn; nullptr: none, the default). Per-label histograms are added to
+   * the table; see the class notes.
+   */
+  virtual void SetLabelMap(vtkImageData* labels);
+  vtkImageData* GetLabelMap();
+  ///@}
+
+  ///@{
+  /**
+   * With a label map: the labels whose samples the whole histograms count (the ROI box still
+   * applies); per-label columns are there for every label either way. None set (the
+   * default): every label counts, 0 included. Negative labels are refused with an error.
+   */
+  void SetCountedLabels(int count, const int* labels);
+  void AddCountedLabel(int label);
+  void RemoveAllCountedLabels();
+  int GetNumberOfCountedLabels();
+  int GetCountedLabel(int index);
+  ///@}
+
+  ///@{
+  /**
    * Results of the last render: the histogram table, whether it is valid and why not, the
    * totals, and the time spent reading the histograms back from the GPU.
    */
@@ -230,6 +266,9 @@ protected:
   std::string FindInvalidReason(vtkVolume* vol, bool multiMode, int inputs);
   /// Binning and ROI uniforms; "" or why the histograms cannot be right.
   std::string SetHistogramUniforms(vtkShaderProperty* property, int inputs);
+  /// The label map's slots and uniforms for this render; "" or why the histograms cannot be
+  /// right. Sets whether the hooks need the label map (@a labels).
+  std::string PrepareLabels(vtkShaderProperty* property, int inputs, bool& labels);
   /// The table and totals from the words read back from the histogram buffer.
   void FillTable(const std::vector<std::uint32_t>& words, int inputs);
   /// Marks the table invalid for @a reason, warns once.

@@ -22,6 +22,7 @@ set(headers
   dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
+  dualvis/LabelMap.h
   dualvis/SeriesGeometry.h
   dualvis/SUV.h
   dualvis/TransferFunctionTable.h

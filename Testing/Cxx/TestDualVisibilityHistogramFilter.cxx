@@ -51,19 +51,32 @@ double AlphaImageSum(vtkImageData* image)
   return sum;
 }
 
+// Every column of a is in b with the same values; b may add whole-view columns (an ROI
+// table against one without), which must then equal a's columns of the same name without
+// " (whole view)".
 void ExpectSameTables(vtkTable* a, vtkTable* b)
 {
-  ASSERT_EQ(a->GetNumberOfColumns(), b->GetNumberOfColumns());
   ASSERT_EQ(a->GetNumberOfRows(), b->GetNumberOfRows());
-  for (vtkIdType c = 0; c < a->GetNumberOfColumns(); ++c)
+  const std::string suffix = " (whole view)";
+  for (vtkIdType c = 0; c < b->GetNumberOfColumns(); ++c)
   {
-    auto* ca = vtkDataArray::SafeDownCast(a->GetColumn(c));
     auto* cb = vtkDataArray::SafeDownCast(b->GetColumn(c));
-    ASSERT_STREQ(ca->GetName(), cb->GetName());
+    std::string name = cb->GetName();
+    if (!a->GetColumnByName(name.c_str()) && name.size() > suffix.size() &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    {
+      name.resize(name.size() - suffix.size());
+    }
+    auto* ca = vtkDataArray::SafeDownCast(a->GetColumnByName(name.c_str()));
+    ASSERT_NE(ca, nullptr) << cb->GetName();
     for (vtkIdType r = 0; r < a->GetNumberOfRows(); ++r)
     {
-      ASSERT_EQ(ca->GetComponent(r, 0), cb->GetComponent(r, 0)) << ca->GetName() << " row " << r;
+      ASSERT_EQ(ca->GetComponent(r, 0), cb->GetComponent(r, 0)) << cb->GetName() << " row " << r;
     }
+  }
+  for (vtkIdType c = 0; c < a->GetNumberOfColumns(); ++c)
+  {
+    ASSERT_NE(b->GetColumnByName(a->GetColumnName(c)), nullptr) << a->GetColumnName(c);
   }
 }
 

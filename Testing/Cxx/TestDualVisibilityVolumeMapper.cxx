@@ -54,7 +54,13 @@ void ExpectMatchesReference(GPUScene& scene, const char* what)
   vtkDualVisibilityHistogramFilter* cpu = scene.Reference();
   vtkTable* gpuTable = gpu->GetHistogramTable();
   vtkTable* cpuTable = cpu->GetHistogramTable();
-  const int modalities = (gpuTable->GetNumberOfColumns() - 1) / 3;
+  // One "<N> value" column per modality (ROI tables also have whole-view columns).
+  int modalities = 0;
+  for (vtkIdType c = 0; c < gpuTable->GetNumberOfColumns(); ++c)
+  {
+    const std::string column = gpuTable->GetColumnName(c);
+    modalities += column.size() > 6 && column.compare(column.size() - 6, 6, " value") == 0;
+  }
   ASSERT_EQ(gpuTable->GetNumberOfColumns(), cpuTable->GetNumberOfColumns()) << what;
   for (int m = 0; m < modalities; ++m)
   {

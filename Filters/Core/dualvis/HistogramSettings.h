@@ -15,6 +15,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace dualvis
 {
@@ -227,6 +228,31 @@ public:
   }
   ///@}
 
+  ///@{
+  /// With a label map: the label values whose samples the whole histograms count (the ROI box
+  /// still applies); the per-label histograms count every label. Empty (the default): every
+  /// label, 0 ("no structure") included. Kept sorted, without repeats; negative values are
+  /// refused (false, nothing changed).
+  const std::vector<long long>& GetCountedLabels() const { return this->CountedLabels; }
+  bool SetCountedLabels(std::vector<long long> labels)
+  {
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    if ((!labels.empty() && labels.front() < 0) || labels == this->CountedLabels)
+    {
+      return false;
+    }
+    this->CountedLabels = labels;
+    return true;
+  }
+  /// Whether the whole histograms count label @a value.
+  bool CountsLabel(long long value) const
+  {
+    return this->CountedLabels.empty() ||
+      std::binary_search(this->CountedLabels.begin(), this->CountedLabels.end(), value);
+  }
+  ///@}
+
   /// "" when these settings can give right histograms with the ROI box placed by
   /// @a boxToWorld (row-major 4x4; nullptr: the identity), else why not: an enabled ROI whose
   /// matrix is singular or not finite. (Ranges need the data: see ResolveRange.)
@@ -320,6 +346,7 @@ private:
   int NumberOfBins = 256;
   std::array<Modality, NumberOfModalities> Modalities = { { { "CT" }, { "PET" } } };
   bool ROIEnabled = false;
+  std::vector<long long> CountedLabels;
   std::array<double, 6> ROIBounds = { { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 } };
 };
 

@@ -234,10 +234,12 @@ RayResult VisibilityRayCaster::Cast(
   }
 
   RayAlpha alpha;
-  // Samples volume m at index position at (ray parameter t) and composites it; the ROI box is
-  // tested once per position, at its first sample that composites.
+  const int slots = this->GetNumberOfSlots();
+  const int wholeViewSlot = this->WholeView ? slots - 1 : -1;
+  // Samples volume m at index position at (ray parameter t) and composites it; the ROI box
+  // and the label are looked up once per position, at its first sample that composites.
   const auto composite =
-    [&](std::size_t m, const double at[3], double t, bool& counted, bool& roiTested)
+    [&](std::size_t m, const double at[3], double t, bool& counted, bool& roiTested, int& slot)
   {
     const RayCastVolume& v = this->Volumes[m];
     double scalar;
@@ -260,16 +262,26 @@ RayResult VisibilityRayCaster::Cast(
     {
       result.Color[c] += visibility * color[c];
     }
-    if (!roiTested && this->ROI.Enabled)
+    if (!roiTested && (this->ROI.Enabled || this->Labels))
     {
       roiTested = true;
       const double tw = tEnter + t;
       const double p[3] = { o[0] + tw * d[0], o[1] + tw * d[1], o[2] + tw * d[2] };
-      counted = !this->ROI.Empty && this->ROI.Contains(p);
+      if (this->ROI.Enabled)
+      {
+        counted = !this->ROI.Empty && this->ROI.Contains(p);
+      }
+      slot = this->Labels ? this->Labels->SlotAtWorld(p) : 0;
     }
+    const int bin = v.Binning.Bin(scalar);
+    VisibilityHistogram* own = histograms + m * slots;
     if (counted)
     {
-      histograms[m].Add(v.Binning.Bin(scalar), visibility); // VH_m[bin(s)] += visibility
+      own[slot].Add(bin, visibility); // VH_m[bin(s)] += visibility, in the label's slot
+    }
+    if (wholeViewSlot >= 0)
+    {
+      own[wholeViewSlot].Add(bin, visibility);
     }
   };
 
@@ -285,11 +297,12 @@ RayResult VisibilityRayCaster::Cast(
       const double t = k * this->SampleDistance;
       bool counted = !this->ROI.Enabled;
       bool roiTested = false;
+      int slot = 0;
       for (std::size_t m = 0; m < nv; ++m) // first volume, then second, at each position
       {
         const double at[3] = { idx[m][0] + t * didx[m][0], idx[m][1] + t * didx[m][1],
           idx[m][2] + t * didx[m][2] };
-        composite(m, at, t, counted, roiTested);
+        composite(m, at, t, counted, roiTested, slot);
       }
       ++counts.TakenSteps;
       if (this->EarlyRayTermination && alpha.IsOpaque())
@@ -357,11 +370,12 @@ RayResult VisibilityRayCaster::Cast(
       }
       bool counted = !this->ROI.Enabled;
       bool roiTested = false;
+      int slot = 0;
       for (std::size_t m = 0; m < nv; ++m) // first volume, then second, at each position
       {
         if (state[m] == SampleState::Sample)
         {
-          composite(m, at[m], t, counted, roiTested);
+          composite(m, at[m], t, counted, roiTested, slot);
         }
         else if (state[m] == SampleState::Empty)
         {

@@ -9,6 +9,7 @@
 
 #include "DualVisibilityCoreModule.h"
 #include "dualvis/EmptySpace.h"
+#include "dualvis/LabelMap.h"
 #include "dualvis/TransferFunctionTable.h"
 #include "dualvis/TrilinearSampler.h"
 #include "dualvis/VisibilityMath.h"
@@ -139,6 +140,28 @@ public:
   ///@}
 
   ///@{
+  /// The label map (not owned; nullptr: none, the default). Each counted sample's visibility
+  /// goes to the histogram of its position's label slot (LabelMap::SlotAtWorld), tested once
+  /// per position as the ROI box is.
+  void SetLabelMap(const LabelMap* labels, int numberOfSlots)
+  {
+    this->Labels = labels;
+    this->NumberOfLabelSlots = labels ? numberOfSlots : 1;
+  }
+  ///@}
+
+  ///@{
+  /// Also fill a whole-view histogram per volume: every sample the clip planes keep, whatever
+  /// the ROI box and the labels. Default off.
+  void SetWholeView(bool on) { this->WholeView = on; }
+  bool GetWholeView() const { return this->WholeView; }
+  ///@}
+
+  /// Histograms per volume that Cast fills: one per label slot (1 without a label map), then
+  /// the whole view's where it is on.
+  int GetNumberOfSlots() const { return this->NumberOfLabelSlots + (this->WholeView ? 1 : 0); }
+
+  ///@{
   /// World distance between samples. Default 1. Must be positive.
   void SetSampleDistance(double distance) { this->SampleDistance = distance; }
   double GetSampleDistance() const { return this->SampleDistance; }
@@ -156,8 +179,9 @@ public:
   bool GetEmptySpaceSkipping() const { return this->EmptySpaceSkipping; }
   ///@}
 
-  /// Casts @a ray; adds to @a histograms[m] (one per volume, each with its volume's number of
-  /// bins) the visibility of volume m's counted samples, and to @a statistics (optional) what
+  /// Casts @a ray; adds to @a histograms[m * GetNumberOfSlots() + s] (each with its volume's
+  /// number of bins) the visibility of volume m's samples counted in slot s (see
+  /// GetNumberOfSlots; without labels and whole view, histograms[m]), and to @a statistics (optional) what
   /// the ray sampled and skipped. Safe to call from several threads with histograms and
   /// statistics of their own.
   RayResult Cast(
@@ -167,6 +191,9 @@ private:
   std::vector<RayCastVolume> Volumes;
   std::vector<ClipPlane> ClipPlanes;
   ROICuboid ROI;
+  const LabelMap* Labels = nullptr;
+  int NumberOfLabelSlots = 1;
+  bool WholeView = false;
   double SampleDistance = 1.0;
   bool EarlyRayTermination = true;
   bool EmptySpaceSkipping = true;
