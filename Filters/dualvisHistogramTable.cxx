@@ -102,8 +102,8 @@ void AddHistogramColumns(vtkTable* table, const std::string& modality, const std
   table->GetFieldData()->AddArray(totalArray);
 }
 
-void AddRegionColumns(
-  const std::vector<ModalityHistogram>& modalities, const RegionHistograms& regions, vtkTable* table)
+void AddRegionColumns(const std::vector<ModalityHistogram>& modalities,
+  const RegionHistograms& regions, vtkTable* table)
 {
   for (std::size_t m = 0; m < modalities.size(); ++m)
   {
@@ -136,7 +136,8 @@ void AddRegionColumns(
   {
     values->InsertNextValue(static_cast<int>(regions.Labels.Values[s]));
     names->InsertNextValue(regions.Labels.Names[s]);
-    const bool isCounted = static_cast<std::size_t>(s) < regions.Counted.size() && regions.Counted[s];
+    const bool isCounted =
+      static_cast<std::size_t>(s) < regions.Counted.size() && regions.Counted[s];
     counted->InsertNextValue(isCounted ? 1 : 0);
     bool any = false;
     for (const auto& perLabel : regions.PerLabel)

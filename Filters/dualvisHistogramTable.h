@@ -67,8 +67,9 @@ DUALVISIBILITYFILTERS_EXPORT extern const char* const WholeViewSuffix;
 /// @a regions: the per-label and whole-view columns and their totals ("<N> total visibility
 /// [S]", "<N> total visibility (whole view)"), "LabelValues", "LabelNames", "LabelCounted"
 /// (per slot) and "LabelNotes" (a sentence per structure that counted nothing).
-DUALVISIBILITYFILTERS_EXPORT void FillHistogramTable(const std::vector<ModalityHistogram>& modalities,
-  vtkTable* table, const RegionHistograms* regions = nullptr);
+DUALVISIBILITYFILTERS_EXPORT void FillHistogramTable(
+  const std::vector<ModalityHistogram>& modalities, vtkTable* table,
+  const RegionHistograms* regions = nullptr);
 
 } // namespace dualvis
 

@@ -137,8 +137,8 @@ void PrepareLabelMap(vtkImageData* image, PreparedLabelMap& out)
     const double v = array->GetComponent(i, 0);
     if (!std::isfinite(v))
     {
-      out.Problem = Describe(array) + " holds NaN or infinite values (point " +
-        std::to_string(i) + "); labels are whole numbers";
+      out.Problem = Describe(array) + " holds NaN or infinite values (point " + std::to_string(i) +
+        "); labels are whole numbers";
       return;
     }
     if (v != std::floor(v))
@@ -185,8 +185,7 @@ void PrepareLabelMap(vtkImageData* image, PreparedLabelMap& out)
   for (long long value : present)
   {
     const auto named = names.find(value);
-    std::string name =
-      named != names.end() ? named->second : "label " + std::to_string(value);
+    std::string name = named != names.end() ? named->second : "label " + std::to_string(value);
     if (!used.insert(name).second) // two structures of one name: columns must differ
     {
       name += " (label " + std::to_string(value) + ")";

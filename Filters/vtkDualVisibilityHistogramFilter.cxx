@@ -718,8 +718,8 @@ int vtkDualVisibilityHistogramFilter::RequestData(
   this->SkippedSteps = total.Statistics.SkippedSteps;
   this->SkippedSamples = total.Statistics.SkippedSamples;
 
-  dualvis::ComposeHistograms(total.Histograms, slots - (wholeView ? 1 : 0), wholeView,
-    modalities, regions);
+  dualvis::ComposeHistograms(
+    total.Histograms, slots - (wholeView ? 1 : 0), wholeView, modalities, regions);
   for (std::size_t m = 0; m < modalities.size(); ++m)
   {
     this->TotalVisibility[m] = modalities[m].Histogram.GetTotal();

@@ -18,8 +18,8 @@ int LabelTexture::UnitFor(vtkOpenGLRenderWindow* window)
   return window->GetTextureUnitManager()->GetNumberOfTextureUnits() - 1;
 }
 
-std::string LabelTexture::Bind(vtkOpenGLRenderWindow* window, int unit,
-  const std::uint8_t* slots, const int dims[3], vtkMTimeType version)
+std::string LabelTexture::Bind(vtkOpenGLRenderWindow* window, int unit, const std::uint8_t* slots,
+  const int dims[3], vtkMTimeType version)
 {
   this->Textures.remove_if([](const WindowTexture& t) { return !t.Window; });
   auto it = std::find_if(this->Textures.begin(), this->Textures.end(),

@@ -119,7 +119,8 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
       accumulate = Replaced(accumulate, LabelSlotMarker, vtkDualVisibilityLabelSlot);
     }
     property->AddFragmentShaderReplacement(MatricesTag, false, rayInit, false);
-    property->AddFragmentShaderReplacement(CompositingLine, false, accumulate + CompositingLine, true);
+    property->AddFragmentShaderReplacement(
+      CompositingLine, false, accumulate + CompositingLine, true);
   }
   if (layout.MultiVolume)
   {

@@ -40,8 +40,9 @@ public:
   /// Adds our replacements to @a property (post-substitution, so they see VTK's own code):
   /// always, in multi-volume mode, each input kept inside its point bounds; with histograms,
   /// the buffer declaration, the ROI frame at ray start and the accumulation before VTK's
-  /// compositing line (with labels, the label lookup and its ray set-up); with skipping, the occupancy buffer, the tight ray bounds at ray start,
-  /// the skip at the top of VTK's ray loop and the skip counter at the end.
+  /// compositing line (with labels, the label lookup and its ray set-up); with skipping, the
+  /// occupancy buffer, the tight ray bounds at ray start, the skip at the top of VTK's ray loop and
+  /// the skip counter at the end.
   static void Install(vtkShaderProperty* property, const ShaderHookLayout& layout);
   static void Remove(vtkShaderProperty* property);
 

@@ -710,7 +710,8 @@ std::string vtkDualVisibilityVolumeMapper::PrepareLabels(
       {
         dualvis::ImageGrid grid;
         auto* image = vtkImageData::SafeDownCast(this->GetTransformedInput(port));
-        overlaps = overlaps || (image && dualvis::MakeImageGrid(image, grid) && prepared.Overlaps(grid));
+        overlaps =
+          overlaps || (image && dualvis::MakeImageGrid(image, grid) && prepared.Overlaps(grid));
       }
       if (!overlaps && inputs > 0)
       {

@@ -61,6 +61,7 @@ add_executable(DualVisibilityRenderingTests
   Cxx/TestDualVisibilityMapperHardening.cxx
   Cxx/TestEmptySpaceSkipping.cxx
   Cxx/TestEmptySpaceSkippingRealData.cxx
+  Cxx/TestLabelMapHistograms.cxx
   Cxx/TestLevelOfDetail.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering DualVisibility::IO

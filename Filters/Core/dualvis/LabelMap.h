@@ -26,7 +26,7 @@ struct LabelSet
   /// At most this many structures (non-zero labels) per label map; more is refused.
   static constexpr int MaximumNumberOfStructures = 32;
 
-  std::vector<long long> Values = { 0 };                ///< slot -> label value
+  std::vector<long long> Values = { 0 };               ///< slot -> label value
   std::vector<std::string> Names = { "no structure" }; ///< slot -> structure name
 
   int GetNumberOfSlots() const { return static_cast<int>(this->Values.size()); }

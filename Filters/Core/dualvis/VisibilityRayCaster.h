@@ -181,9 +181,9 @@ public:
 
   /// Casts @a ray; adds to @a histograms[m * GetNumberOfSlots() + s] (each with its volume's
   /// number of bins) the visibility of volume m's samples counted in slot s (see
-  /// GetNumberOfSlots; without labels and whole view, histograms[m]), and to @a statistics (optional) what
-  /// the ray sampled and skipped. Safe to call from several threads with histograms and
-  /// statistics of their own.
+  /// GetNumberOfSlots; without labels and whole view, histograms[m]), and to @a statistics
+  /// (optional) what the ray sampled and skipped. Safe to call from several threads with histograms
+  /// and statistics of their own.
   RayResult Cast(
     const Ray& ray, VisibilityHistogram* histograms, RayStatistics* statistics = nullptr) const;
 
