@@ -117,6 +117,31 @@
         </BoundsDomain>
       </DoubleVectorProperty>
 
+      <!-- Label map (issue 11): a third input, counted per label, not drawn. -->
+      <InputProperty command="SetInputConnection" name="LabelMap" port_index="2"
+                     panel_widget="input_selector" null_on_empty="1" label="Label Map">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>A label map (segmentation: one integer label per point, 0 = no
+          structure) on any grid in the same world frame: each label gets its own visibility
+          histograms ("PET visibility [GTV]"). Names come from its field data (LabelNames,
+          LabelValues). At most 32 structures.</Documentation>
+      </InputProperty>
+      <IntVectorProperty command="AddCountedLabel" clean_command="RemoveAllCountedLabels"
+                         repeat_command="1" number_of_elements_per_command="1"
+                         number_of_elements="0" default_values="" name="CountedLabels"
+                         label="Counted Labels">
+        <Documentation>The labels whose samples the whole histograms ("CT visibility", ...)
+          count; empty: all labels, 0 included. Per-label columns are there for every label
+          either way, and "(whole view)" columns keep what counting would be without
+          them.</Documentation>
+      </IntVectorProperty>
+
       <!-- Forwarded to the mapper. -->
       <DoubleVectorProperty command="SetSampleDistance" default_values="0" name="SampleDistance"
                             number_of_elements="1">
@@ -220,6 +245,14 @@
             <Property name="PETLookupTable" />
             <Property name="PETScalarOpacityFunction" />
             <Property name="PETScalarOpacityUnitDistance" panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Dual Visibility Volume" />
+            </Hints>
+          </PropertyGroup>
+          <PropertyGroup label="Dual Visibility: Label Map">
+            <Property name="LabelMap" />
+            <Property name="CountedLabels" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Dual Visibility Volume" />

@@ -2,7 +2,8 @@
 set(package_dir "${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}/dualvisibility")
 set(python_files
   __init__.py
-  pv.py)
+  pv.py
+  _labels.py)
 foreach (file IN LISTS python_files)
   configure_file("dualvisibility/${file}" "${package_dir}/${file}" COPYONLY)
   list(APPEND installed_python_files "${CMAKE_CURRENT_SOURCE_DIR}/dualvisibility/${file}")

@@ -35,15 +35,18 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkDualVisibilityVolumeRepresentation);
 
 namespace
 {
-// Data delivery ports of vtkPVRenderView: 0 CT, 1 outline (as ParaView's volume), 2 PET.
+// Data delivery ports of vtkPVRenderView: 0 CT, 1 outline (as ParaView's volume), 2 PET,
+// 3 label map.
 constexpr int CTPort = 0;
 constexpr int OutlinePort = 1;
 constexpr int PETPort = 2;
+constexpr int LabelPort = 3;
 
 const char* const HiddenReason = "the display is hidden (or shows another representation)";
 
@@ -87,7 +90,7 @@ bool IsReplicatedPiece(vtkInformationVector* inputs, vtkImageData* image)
 
 vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3); // CT, PET, label map
   vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty);
   vtkPETCTTransferFunctionPresets::ApplyPET(this->PETPresetProperty);
   // The preset's functions, not a deep copy (which would add a gradient opacity function and
@@ -350,6 +353,24 @@ int vtkDualVisibilityVolumeRepresentation::RequestData(
       }
     }
   }
+  this->LabelCache = vtkSmartPointer<vtkImageData>::New();
+  this->LabelMapIgnoredReason.clear();
+  if (inputVector[2]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkDataObject* data = vtkDataObject::GetData(inputVector[2], 0);
+    auto* labels = vtkImageData::SafeDownCast(data);
+    if (data && !labels)
+    {
+      this->LabelMapIgnoredReason = std::string("the label map input is a ") +
+        data->GetClassName() + ", not image data: it is ignored";
+      vtkWarningMacro(<< this->LabelMapIgnoredReason);
+    }
+    if (labels && !IsReplicatedPiece(inputVector[2], labels))
+    {
+      this->LabelCache->ShallowCopy(labels);
+    }
+  }
+  this->LabelSize = this->LabelCache->GetActualMemorySize();
   vtkMath::UninitializeBounds(this->DataBounds); // a rank without data has no bounds
   if (HasPoints(this->CTCache))
   {
@@ -376,6 +397,8 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetPiece(inInfo, this, this->Outline->GetOutputDataObject(0), 0, OutlinePort);
     vtkPVRenderView::SetPiece(inInfo, this, this->PETCache, this->PETSize, PETPort);
     vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, PETPort);
+    vtkPVRenderView::SetPiece(inInfo, this, this->LabelCache, this->LabelSize, LabelPort);
+    vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, LabelPort);
     // Volumes are sorted by the ranks' own pieces (as ParaView's volume representation).
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
@@ -403,14 +426,29 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
       // and refuse to draw the CT alone ("Input is nullptr but is required").
       this->Mapper->RemoveInputConnection(1, 0);
     }
-    this->UpdateMapperParameters(ct, pet);
+    vtkAlgorithmOutput* labelProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, LabelPort);
+    labelProducer->GetProducer()->Update();
+    auto* labels = vtkImageData::SafeDownCast(labelProducer->GetProducer()->GetOutputDataObject(0));
+    this->UpdateMapperParameters(ct, pet, labels);
   }
   return 1;
 }
 
-void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
-  vtkImageData* ct, vtkImageData* pet)
+void vtkDualVisibilityVolumeRepresentation::AddCountedLabel(int label)
 {
+  this->Mapper->AddCountedLabel(label);
+}
+
+void vtkDualVisibilityVolumeRepresentation::RemoveAllCountedLabels()
+{
+  this->Mapper->RemoveAllCountedLabels();
+}
+
+void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
+  vtkImageData* ct, vtkImageData* pet, vtkImageData* labels)
+{
+  // The label map is not drawn: the mapper only reads it for counting.
+  this->Mapper->SetLabelMap(HasPoints(labels) ? labels : nullptr);
   const bool haveCT = HasPoints(ct);
   const bool havePET = haveCT && HasPoints(pet);
   this->CTVolume->SetVisibility(this->GetVisibility() && haveCT && !havePET);
@@ -521,7 +559,7 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
     return;
   }
   vtkTable* table = this->Mapper->GetHistogramTable();
-  if (this->PETIgnoredReason.empty())
+  if (this->PETIgnoredReason.empty() && this->LabelMapIgnoredReason.empty())
   {
     this->Publish(table, this->RenderView);
     return;
@@ -531,10 +569,17 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
   noted->ShallowCopy(table);
   vtkNew<vtkFieldData> fields;
   fields->ShallowCopy(table->GetFieldData());
-  vtkNew<vtkStringArray> note;
-  note->SetName("PETIgnoredReason");
-  note->InsertNextValue(this->PETIgnoredReason);
-  fields->AddArray(note);
+  for (const auto& reason : { std::make_pair("PETIgnoredReason", &this->PETIgnoredReason),
+         std::make_pair("LabelMapIgnoredReason", &this->LabelMapIgnoredReason) })
+  {
+    if (!reason.second->empty())
+    {
+      vtkNew<vtkStringArray> note;
+      note->SetName(reason.first);
+      note->InsertNextValue(*reason.second);
+      fields->AddArray(note);
+    }
+  }
   noted->SetFieldData(fields);
   this->Publish(noted, this->RenderView);
 }
@@ -615,6 +660,7 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PETArrayName: " << this->PETArrayName << "\n";
   os << indent << "PETIgnoredReason: " << this->PETIgnoredReason << "\n";
+  os << indent << "LabelMapIgnoredReason: " << this->LabelMapIgnoredReason << "\n";
   os << indent << "NoHistogramsReason: " << this->NoHistogramsReason << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "UseROI: " << this->UseROI << "\n";

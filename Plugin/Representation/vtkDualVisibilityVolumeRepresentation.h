@@ -29,7 +29,11 @@
  *   ParaView's box widget does), ROIScale; the box is the CT's bounds, scaled, rotated and
  *   moved by these;
  * - two clip planes (drawing and counting): UseClipPlane1/2, ClipPlane1/2Origin, ...Normal;
- *   the kept side is where the normal points.
+ *   the kept side is where the normal points;
+ * - label map (issue 11): input 2 (optional, image data with one integer label per point;
+ *   not drawn) goes to the mapper's SetLabelMap; CountedLabels (AddCountedLabel /
+ *   RemoveAllCountedLabels) to its counted labels. A label map that is not image data is
+ *   ignored, and the table's field data "LabelMapIgnoredReason" says so.
  *
  * With several MPI ranks each rank would see only its piece of the rays: the histograms are
  * then not computed and the table says why.
@@ -130,6 +134,12 @@ public:
   void SetClipPlane2Normal(double x, double y, double z);
   ///@}
 
+  ///@{
+  /// Forwarded to the mapper: the labels whose samples the whole histograms count (none: all).
+  void AddCountedLabel(int label);
+  void RemoveAllCountedLabels();
+  ///@}
+
   /// The mapper, for scripts that want more than the properties expose.
   vtkDualVisibilityVolumeMapper* GetMapper();
   /// The mapper's histograms of its last render (see the class notes for what is published).
@@ -146,7 +156,7 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet);
+  void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet, vtkImageData* labels);
   void SetHistogramRange(int port, double low, double high);
 
   ///@{
@@ -179,8 +189,11 @@ protected:
 
   vtkSmartPointer<vtkImageData> CTCache;
   vtkSmartPointer<vtkImageData> PETCache;
+  vtkSmartPointer<vtkImageData> LabelCache;
   unsigned long CTSize = 0;
   unsigned long PETSize = 0;
+  unsigned long LabelSize = 0;
+  std::string LabelMapIgnoredReason; // the label map input is not image data
   double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };
   std::string PETArrayName;
   std::string PETIgnoredReason;   // the PET input is not image data

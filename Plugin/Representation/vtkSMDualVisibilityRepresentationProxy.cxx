@@ -21,7 +21,8 @@ vtkStandardNewMacro(vtkSMDualVisibilityRepresentationProxy);
 
 namespace
 {
-constexpr const char* PETProperty = "PETInput";
+// The inputs besides the CT that a deleted source must leave (the PET and the label map).
+constexpr const char* ExtraInputProperties[] = { "PETInput", "LabelMap" };
 constexpr const char* TimeSourcesProperty = "TimeSources";
 
 // A range domain's fixed bounds (from the XML) on its first element.
@@ -221,16 +222,20 @@ void vtkSMDualVisibilityRepresentationProxy::TimeKeeperModified(
     return;
   }
   const std::vector<vtkSMProxy*> now = this->CurrentTimeSources();
-  vtkSMProxy* pet = vtkSMPropertyHelper(this, PETProperty).GetAsProxy(0);
-  if (pet && std::find(now.begin(), now.end(), pet) == now.end())
+  for (const char* property : ExtraInputProperties)
   {
-    const bool wasThere = std::any_of(this->TimeSources.begin(), this->TimeSources.end(),
-      [pet](const vtkWeakPointer<vtkSMProxy>& p) { return p.GetPointer() == pet; });
-    if (wasThere)
+    vtkSMProxy* input =
+      this->GetProperty(property) ? vtkSMPropertyHelper(this, property).GetAsProxy(0) : nullptr;
+    if (input && std::find(now.begin(), now.end(), input) == now.end())
     {
-      // Only the controller's UnRegisterPipelineProxy removes a time source (suppressing one
-      // keeps it in the list): the PET is being deleted, and its dependents come next.
-      this->DetachPET(pet);
+      const bool wasThere = std::any_of(this->TimeSources.begin(), this->TimeSources.end(),
+        [input](const vtkWeakPointer<vtkSMProxy>& p) { return p.GetPointer() == input; });
+      if (wasThere)
+      {
+        // Only the controller's UnRegisterPipelineProxy removes a time source (suppressing
+        // one keeps it in the list): the input is being deleted, and its dependents come next.
+        this->DetachInput(property, input);
+      }
     }
   }
   this->TimeSources.clear();
@@ -249,15 +254,19 @@ void vtkSMDualVisibilityRepresentationProxy::ProxyUnRegistered(
   {
     return;
   }
-  if (vtkSMPropertyHelper(this, PETProperty).GetAsProxy(0) == info->Proxy)
+  for (const char* property : ExtraInputProperties)
   {
-    this->DetachPET(info->Proxy);
+    if (this->GetProperty(property) &&
+      vtkSMPropertyHelper(this, property).GetAsProxy(0) == info->Proxy)
+    {
+      this->DetachInput(property, info->Proxy);
+    }
   }
 }
 
-void vtkSMDualVisibilityRepresentationProxy::DetachPET(vtkSMProxy* pet)
+void vtkSMDualVisibilityRepresentationProxy::DetachInput(const char* property, vtkSMProxy* input)
 {
-  vtkSMPropertyHelper(this, PETProperty).Remove(pet);
+  vtkSMPropertyHelper(this, property).Remove(input);
   this->UpdateVTKObjects();
 }
 

@@ -10,7 +10,7 @@
  * The controller takes a source out of the time keeper's "TimeSources" before that, and only
  * when deleting it: this proxy watches that list and empties PETInput when its PET leaves
  * it, so the display stays and draws the CT alone. It also empties PETInput when the PET
- * proxy is unregistered some other way.
+ * proxy is unregistered some other way. The LabelMap input is treated the same way.
  *
  * It also holds its properties to their fixed range domains (IntRangeDomain and
  * DoubleRangeDomain with a min or max in the XML: NumberOfBins 1 to 65536, SampleDistance
@@ -53,7 +53,8 @@ protected:
 
   void TimeKeeperModified(vtkObject* caller, unsigned long event, void* data);
   void ProxyUnRegistered(vtkObject* caller, unsigned long event, void* data);
-  void DetachPET(vtkSMProxy* pet);
+  /// Empties input property @a property (PETInput or LabelMap) of @a input.
+  void DetachInput(const char* property, vtkSMProxy* input);
   std::vector<vtkSMProxy*> CurrentTimeSources();
 
   vtkWeakPointer<vtkSMProxy> TimeKeeper;

@@ -493,3 +493,6 @@ def _plot_sweep(rows, settings, pet_range, path):
                       bbox_to_anchor=(0.5, -0.18), ncol=3, fontsize=8, frameon=False)
     figure.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(figure)
+
+
+from ._labels import label_histograms, label_names, set_label_map, show_label_charts  # noqa: E402,F401,E501 (issue 11)
