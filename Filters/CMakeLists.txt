@@ -8,6 +8,7 @@ set(classes
 
 set(sources
   dualvisHistogramTable.cxx
+  dualvisLabelMapInput.cxx
   dualvisTransferFunctionCheck.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
@@ -15,6 +16,7 @@ set(nowrap_headers
   dualvisHistogramTable.h
   dualvisTransferFunctionCheck.h
   dualvisImageGrid.h
+  dualvisLabelMapInput.h
   dualvisParallel.h
   dualvisPipeline.h)
 

@@ -27,6 +27,7 @@ set(headers
   dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
+  dualvis/LabelMap.h
   dualvis/SeriesGeometry.h
   dualvis/StructureContours.h
   dualvis/SUV.h
