@@ -273,7 +273,9 @@ TEST(UptakeStatisticsFilter, RotatedCuboidCountsTheVoxelsInside)
   vtkNew<vtkTransform> place;
   place->Translate(centre);
   place->RotateZ(30.0);
-  byMatrix->SetROIMatrix(place->GetMatrix());
+  vtkNew<vtkMatrix4x4> boxToWorld;
+  boxToWorld->DeepCopy(place->GetMatrix());
+  byMatrix->SetROIMatrix(boxToWorld);
   byMatrix->Update();
 
   // The display's way: the box frame is a reference box (e.g. the CT's bounds) scaled, turned
@@ -301,6 +303,12 @@ TEST(UptakeStatisticsFilter, RotatedCuboidCountsTheVoxelsInside)
     EXPECT_EQ(Cell(table, "MTV voxels", 0), e.Above);
     EXPECT_NEAR(Cell(table, "MTV threshold (SUV)", 0), 2.5, 0.0);
   }
+
+  // Moving the matrix after SetROIMatrix is seen (GetMTime): the box off the PET holds nothing.
+  boxToWorld->SetElement(0, 3, boxToWorld->GetElement(0, 3) + 1000.0);
+  byMatrix->Update();
+  EXPECT_EQ(Cell(byMatrix->GetOutput(), "Voxels", 0), 0);
+  boxToWorld->SetElement(0, 3, boxToWorld->GetElement(0, 3) - 1000.0);
 
   // A label map and the box: each label inside the box only.
   auto labels =
