@@ -123,7 +123,7 @@ std::map<long long, std::string> LabelNames(vtkImageData* labelMap)
   const bool paired = values && values->GetNumberOfTuples() == text->GetNumberOfValues();
   for (vtkIdType i = 0; i < text->GetNumberOfValues(); ++i)
   {
-    const long long label = paired ? static_cast<long long>(values->GetComponent(i, 0)) : i + 1;
+    const long long label = paired ? static_cast<long long>(values->GetComponent(i, 0)) : i;
     names[label] = text->GetValue(i);
   }
   return names;

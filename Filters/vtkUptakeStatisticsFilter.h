@@ -27,7 +27,8 @@
  *
  * Label names: the label map's field data string array "LabelNames" with an integer array
  * "LabelValues" of the same length (entry i names label LabelValues[i]); without
- * "LabelValues", entry i names label i + 1.
+ * "LabelValues", entry k names label k (entry 0: label 0, no structure), as the mapper's
+ * label maps read them.
  *
  * Refused with an error (an empty table whose field data "InvalidReason" says why): no PET,
  * no SUV array, an array that is not numeric or has more than one component, a grid that

@@ -565,3 +565,28 @@ TEST(UptakeStatisticsFilter, SUVArraysOfAnyNumericTypeGiveTheSameRows)
   EXPECT_EQ(results[0], results[2]);
   EXPECT_EQ(results[0][1], 8.0);
 }
+
+// Names without LabelValues: entry k names label k (entry 0 is label 0, no row).
+TEST(UptakeStatisticsFilter, LabelNamesAloneNameLabelsByTheirIndex)
+{
+  auto pet = MakePET(10, 4.0, Origin, TwoBalls);
+  auto labels = MakeLabels(pet, [](const double* p) { return p[0] < -30.0 ? 2 : 0; });
+  vtkNew<vtkStringArray> names;
+  names->SetName("LabelNames");
+  for (const char* n : { "no structure", "liver", "GTV" })
+  {
+    names->InsertNextValue(n);
+  }
+  labels->GetFieldData()->AddArray(names);
+  vtkNew<vtkUptakeStatisticsFilter> filter;
+  filter->SetInputData(0, pet);
+  filter->SetLabelMapData(labels);
+  filter->Update();
+  vtkTable* table = filter->GetOutput();
+  ASSERT_EQ(table->GetNumberOfRows(), 2); // label 1 named, without voxels; label 2
+  EXPECT_EQ(Text(table, "Region", 0), "liver");
+  EXPECT_EQ(Cell(table, "Voxels", 0), 0);
+  EXPECT_EQ(Text(table, "Region", 1), "GTV");
+  EXPECT_EQ(Cell(table, "Label", 1), 2);
+  EXPECT_EQ(Cell(table, "Voxels", 1), 3 * 10 * 10);
+}
