@@ -273,7 +273,9 @@ TEST(UptakeStatisticsFilter, RotatedCuboidCountsTheVoxelsInside)
   vtkNew<vtkTransform> place;
   place->Translate(centre);
   place->RotateZ(30.0);
-  byMatrix->SetROIMatrix(place->GetMatrix());
+  vtkNew<vtkMatrix4x4> boxToWorld;
+  boxToWorld->DeepCopy(place->GetMatrix());
+  byMatrix->SetROIMatrix(boxToWorld);
   byMatrix->Update();
 
   // The display's way: the box frame is a reference box (e.g. the CT's bounds) scaled, turned
@@ -301,6 +303,12 @@ TEST(UptakeStatisticsFilter, RotatedCuboidCountsTheVoxelsInside)
     EXPECT_EQ(Cell(table, "MTV voxels", 0), e.Above);
     EXPECT_NEAR(Cell(table, "MTV threshold (SUV)", 0), 2.5, 0.0);
   }
+
+  // Moving the matrix after SetROIMatrix is seen (GetMTime): the box off the PET holds nothing.
+  boxToWorld->SetElement(0, 3, boxToWorld->GetElement(0, 3) + 1000.0);
+  byMatrix->Update();
+  EXPECT_EQ(Cell(byMatrix->GetOutput(), "Voxels", 0), 0);
+  boxToWorld->SetElement(0, 3, boxToWorld->GetElement(0, 3) - 1000.0);
 
   // A label map and the box: each label inside the box only.
   auto labels =
@@ -556,4 +564,29 @@ TEST(UptakeStatisticsFilter, SUVArraysOfAnyNumericTypeGiveTheSameRows)
   EXPECT_EQ(results[0], results[1]);
   EXPECT_EQ(results[0], results[2]);
   EXPECT_EQ(results[0][1], 8.0);
+}
+
+// Names without LabelValues: entry k names label k (entry 0 is label 0, no row).
+TEST(UptakeStatisticsFilter, LabelNamesAloneNameLabelsByTheirIndex)
+{
+  auto pet = MakePET(10, 4.0, Origin, TwoBalls);
+  auto labels = MakeLabels(pet, [](const double* p) { return p[0] < -30.0 ? 2 : 0; });
+  vtkNew<vtkStringArray> names;
+  names->SetName("LabelNames");
+  for (const char* n : { "no structure", "liver", "GTV" })
+  {
+    names->InsertNextValue(n);
+  }
+  labels->GetFieldData()->AddArray(names);
+  vtkNew<vtkUptakeStatisticsFilter> filter;
+  filter->SetInputData(0, pet);
+  filter->SetLabelMapData(labels);
+  filter->Update();
+  vtkTable* table = filter->GetOutput();
+  ASSERT_EQ(table->GetNumberOfRows(), 2); // label 1 named, without voxels; label 2
+  EXPECT_EQ(Text(table, "Region", 0), "liver");
+  EXPECT_EQ(Cell(table, "Voxels", 0), 0);
+  EXPECT_EQ(Text(table, "Region", 1), "GTV");
+  EXPECT_EQ(Cell(table, "Label", 1), 2);
+  EXPECT_EQ(Cell(table, "Voxels", 1), 3 * 10 * 10);
 }
