@@ -15,6 +15,7 @@ set(sources
   dualvis/ImageGrid.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
+  dualvis/TransferFunctionOptimizer.cxx
   dualvis/VisibilityRayCaster.cxx)
 
 set(headers
@@ -24,6 +25,7 @@ set(headers
   dualvis/ImageGrid.h
   dualvis/SeriesGeometry.h
   dualvis/SUV.h
+  dualvis/TransferFunctionOptimizer.h
   dualvis/TransferFunctionTable.h
   dualvis/TrilinearSampler.h
   dualvis/VisibilityMath.h

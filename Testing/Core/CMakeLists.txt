@@ -8,6 +8,7 @@ add_executable(DualVisibilityCoreTests
   TestHistogramSettings.cxx
   TestSeriesGeometry.cxx
   TestSUV.cxx
+  TestTransferFunctionOptimizer.cxx
   TestTrilinearSampler.cxx
   TestVisibilityMath.cxx
   TestVisibilityRayCaster.cxx)

@@ -5,6 +5,7 @@
 #include "dualvis/EmptySpace.h"
 #include "dualvis/HistogramSettings.h"
 #include "dualvis/ImageGrid.h"
+#include "dualvis/TransferFunctionOptimizer.h"
 #include "dualvis/TransferFunctionTable.h"
 #include "dualvis/TrilinearSampler.h"
 #include "dualvis/VisibilityMath.h"

@@ -1,0 +1,268 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The optimiser's solver on a scene whose histograms are worked out by hand: two rays, each a
+// CT layer in front of a PET uptake (DESIGN.md section 1: visibility = a (1 - A)).
+//   ray A: soft tissue (0 HU, opacity x[0]) in front of a lesion (SUV 5, opacity 0.8, in ROI)
+//   ray B: bone (1000 HU, opacity x[1]) in front of an organ (SUV 2, opacity 0.8)
+// so the lesion's share of visible PET is (1 - x0) / ((1 - x0) + (1 - x1)).
+#include "dualvis/TransferFunctionOptimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+using namespace dualvis;
+
+constexpr double PETOpacity = 0.8;
+
+VisibilityEvaluation TwoRays(const std::vector<double>& x)
+{
+  VisibilityEvaluation e;
+  e.Whole[0].Values = { 0.0, 1000.0 };
+  e.Whole[0].Visibility = { x[0], x[1] };
+  e.Whole[1].Values = { 2.0, 5.0 };
+  e.Whole[1].Visibility = { PETOpacity * (1 - x[1]), PETOpacity * (1 - x[0]) };
+  e.InROI[0].Values = e.Whole[0].Values;
+  e.InROI[0].Visibility = { x[0], 0.0 };
+  e.InROI[1].Values = e.Whole[1].Values;
+  e.InROI[1].Visibility = { 0.0, PETOpacity * (1 - x[0]) };
+  return e;
+}
+
+double LesionShare(const std::vector<double>& x)
+{
+  return (1 - x[0]) / ((1 - x[0]) + (1 - x[1]));
+}
+
+std::vector<VisibilityGoal> LesionGoals(double share = 0.6, double kept = 0.3)
+{
+  VisibilityGoal lesion;
+  lesion.Kind = GoalKind::AtLeastShare;
+  lesion.Modality = 1;
+  lesion.Low = 3;
+  lesion.High = 10;
+  lesion.InROI = true;
+  lesion.Target = share;
+  VisibilityGoal context;
+  context.Kind = GoalKind::KeepAtLeast;
+  context.Modality = 0;
+  context.Low = -1000;
+  context.High = 300; // bone above 300 HU may be hidden: no goal holds it
+  context.Target = kept;
+  return { lesion, context };
+}
+
+/// Drives @a solver with the two-ray scene until it is done; returns the evaluations made.
+int RunTwoRays(TransferFunctionOptimizer& solver, std::vector<bool>* coarse = nullptr)
+{
+  int evaluations = 0;
+  while (!solver.IsDone() && evaluations < 10000)
+  {
+    const std::vector<double>& x = solver.GetNextOpacities();
+    for (double v : x)
+    {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 1.0);
+    }
+    if (coarse)
+    {
+      coarse->push_back(solver.GetNextMayBeCoarse());
+    }
+    solver.SetEvaluation(TwoRays(x));
+    ++evaluations;
+  }
+  return evaluations;
+}
+
+TEST(TransferFunctionOptimizer, ReachesTheLesionGoalAndKeepsTheContext)
+{
+  TransferFunctionOptimizer solver;
+  OptimizerSettings settings;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), settings)) << solver.GetMessage();
+  EXPECT_TRUE(solver.NeedsROI());
+  EXPECT_NEAR(LesionShare({ 0.9, 0.1 }), 0.1, 1e-12);
+  const int evaluations = RunTwoRays(solver);
+  EXPECT_EQ(solver.GetStopReason(), StopReason::GoalsMet) << solver.GetMessage();
+  const std::vector<double>& x = solver.GetBestOpacities();
+  EXPECT_GE(LesionShare(x), 0.6);
+  EXPECT_GE(x[0] / 0.9, 0.3); // the CT context kept, computed from the scene
+  EXPECT_LE(solver.GetNumberOfIterations(), settings.MaximumIterations);
+  EXPECT_EQ(solver.GetNumberOfEvaluations(), evaluations);
+
+  const auto& history = solver.GetHistory();
+  ASSERT_GE(history.size(), 2u);
+  EXPECT_EQ(history.front().Iteration, 0);
+  EXPECT_NEAR(history.front().Measures[0], 0.1, 1e-12);
+  for (std::size_t i = 1; i < history.size(); ++i)
+  {
+    EXPECT_LT(history[i].Energy, history[i - 1].Energy) << "iteration " << i;
+    EXPECT_GT(history[i].Renders, history[i - 1].Renders);
+    EXPECT_EQ(history[i].Iteration, static_cast<int>(i));
+  }
+  EXPECT_NEAR(history.back().Measures[0], LesionShare(x), 1e-12);
+  EXPECT_EQ(
+    history.back().Renders, evaluations); // stopped at the accepted point that met the goals
+}
+
+TEST(TransferFunctionOptimizer, GoalAlreadyMetGivesZeroIterations)
+{
+  TransferFunctionOptimizer solver;
+  ASSERT_TRUE(solver.Initialize({ 0.1, 0.1 }, LesionGoals(0.4), OptimizerSettings()));
+  EXPECT_EQ(RunTwoRays(solver), 1);
+  EXPECT_EQ(solver.GetStopReason(), StopReason::GoalsMet);
+  EXPECT_EQ(solver.GetNumberOfIterations(), 0);
+  EXPECT_EQ(solver.GetBestOpacities(), solver.GetStartOpacities());
+}
+
+TEST(TransferFunctionOptimizer, LargeLambdaLeavesTheOpacitiesUnchanged)
+{
+  TransferFunctionOptimizer solver;
+  OptimizerSettings settings;
+  settings.Lambda = 1e6;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), settings));
+  RunTwoRays(solver);
+  EXPECT_EQ(solver.GetStopReason(), StopReason::Converged) << solver.GetMessage();
+  EXPECT_EQ(solver.GetBestOpacities(), solver.GetStartOpacities());
+  EXPECT_EQ(solver.GetNumberOfIterations(), 0);
+}
+
+TEST(TransferFunctionOptimizer, SameInputsGiveTheSameHistory)
+{
+  TransferFunctionOptimizer a, b;
+  ASSERT_TRUE(a.Initialize({ 0.9, 0.1 }, LesionGoals(), OptimizerSettings()));
+  ASSERT_TRUE(b.Initialize({ 0.9, 0.1 }, LesionGoals(), OptimizerSettings()));
+  RunTwoRays(a);
+  RunTwoRays(b);
+  ASSERT_EQ(a.GetHistory().size(), b.GetHistory().size());
+  for (std::size_t i = 0; i < a.GetHistory().size(); ++i)
+  {
+    EXPECT_EQ(a.GetHistory()[i].Energy, b.GetHistory()[i].Energy);
+    EXPECT_EQ(a.GetHistory()[i].Measures, b.GetHistory()[i].Measures);
+    EXPECT_EQ(a.GetHistory()[i].Renders, b.GetHistory()[i].Renders);
+  }
+  EXPECT_EQ(a.GetBestOpacities(), b.GetBestOpacities());
+}
+
+TEST(TransferFunctionOptimizer, IterationCapStops)
+{
+  TransferFunctionOptimizer solver;
+  OptimizerSettings settings;
+  settings.MaximumIterations = 1;
+  settings.InitialStep = 0.01; // one small step cannot reach the goal
+  settings.MinimumStep = 0.001;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), settings));
+  RunTwoRays(solver);
+  EXPECT_EQ(solver.GetStopReason(), StopReason::IterationLimit) << solver.GetMessage();
+  EXPECT_EQ(solver.GetNumberOfIterations(), 1);
+  EXPECT_LT(LesionShare(solver.GetBestOpacities()), 0.6);
+  EXPECT_GT(LesionShare(solver.GetBestOpacities()), 0.1);
+}
+
+TEST(TransferFunctionOptimizer, CoarseRendersOnlyForGradients)
+{
+  TransferFunctionOptimizer solver;
+  OptimizerSettings settings;
+  settings.CoarseGradients = true;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), settings));
+  EXPECT_EQ(solver.GetEvaluationsPerGradient(), 3);
+  std::vector<bool> coarse;
+  RunTwoRays(solver, &coarse);
+  ASSERT_GE(coarse.size(), 5u);
+  EXPECT_FALSE(coarse[0]); // the start is exact
+  EXPECT_TRUE(coarse[1]);  // the base of the differences
+  EXPECT_TRUE(coarse[2]);
+  EXPECT_TRUE(coarse[3]);
+  EXPECT_FALSE(coarse[4]); // line search: accepted points are exact
+  EXPECT_EQ(solver.GetStopReason(), StopReason::GoalsMet);
+}
+
+TEST(TransferFunctionOptimizer, TargetDistributionL2AndKullbackLeibler)
+{
+  for (DistributionDistance distance :
+    { DistributionDistance::SquaredL2, DistributionDistance::KullbackLeibler })
+  {
+    VisibilityGoal goal;
+    goal.Kind = GoalKind::Distribution;
+    goal.Modality = 1;
+    goal.Distribution = { 1.0, 1.0 }; // the organ and the lesion equally visible
+    OptimizerSettings settings;
+    settings.Distance = distance;
+    settings.Lambda = 0.0;
+    TransferFunctionOptimizer solver;
+    ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, { goal }, settings));
+    EXPECT_FALSE(solver.NeedsROI());
+    RunTwoRays(solver);
+    const auto& history = solver.GetHistory();
+    ASSERT_GE(history.size(), 2u);
+    EXPECT_LT(history.back().Energy, 0.05 * history.front().Energy);
+    const std::vector<double>& x = solver.GetBestOpacities();
+    EXPECT_NEAR(LesionShare(x), 0.5, 0.05); // equal visibility: x0 close to x1
+  }
+}
+
+TEST(TransferFunctionOptimizer, CancelAndFailedEvaluationKeepTheBestPoint)
+{
+  TransferFunctionOptimizer solver;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), OptimizerSettings()));
+  solver.SetEvaluation(TwoRays(solver.GetNextOpacities()));
+  solver.SetEvaluation(TwoRays(solver.GetNextOpacities()));
+  solver.Cancel();
+  EXPECT_EQ(solver.GetStopReason(), StopReason::Cancelled);
+  EXPECT_EQ(solver.GetBestOpacities(), solver.GetStartOpacities());
+  EXPECT_EQ(solver.GetNextOpacities(), solver.GetStartOpacities());
+
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.1 }, LesionGoals(), OptimizerSettings()));
+  solver.SetEvaluation(TwoRays(solver.GetNextOpacities()));
+  solver.SetEvaluationFailed("render 2: histograms invalid");
+  EXPECT_EQ(solver.GetStopReason(), StopReason::InvalidEvaluation);
+  EXPECT_EQ(solver.GetMessage(), "render 2: histograms invalid");
+  EXPECT_EQ(solver.GetHistory().size(), 1u);
+}
+
+TEST(TransferFunctionOptimizer, BadInputIsRefusedNamingTheProblem)
+{
+  TransferFunctionOptimizer solver;
+  EXPECT_FALSE(solver.Initialize({}, LesionGoals(), OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("no opacity"), std::string::npos);
+  EXPECT_TRUE(solver.IsDone());
+  EXPECT_FALSE(solver.Initialize({ 0.5, std::nan("") }, LesionGoals(), OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("start opacity 1"), std::string::npos);
+  EXPECT_FALSE(solver.Initialize({ 0.5, 1.5 }, LesionGoals(), OptimizerSettings()));
+  EXPECT_FALSE(solver.Initialize({ 0.5 }, {}, OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("no goal"), std::string::npos);
+  auto goals = LesionGoals();
+  goals[0].Modality = 2;
+  EXPECT_FALSE(solver.Initialize({ 0.5 }, goals, OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("modality 2"), std::string::npos);
+  goals = LesionGoals();
+  goals[1].Low = 500; // above High
+  EXPECT_FALSE(solver.Initialize({ 0.5 }, goals, OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("goal 1: value range"), std::string::npos);
+  goals = LesionGoals(1.5);
+  EXPECT_FALSE(solver.Initialize({ 0.5 }, goals, OptimizerSettings()));
+  EXPECT_NE(solver.GetMessage().find("target 1.5"), std::string::npos);
+  OptimizerSettings settings;
+  settings.FiniteDifferenceStep = 0.0;
+  EXPECT_FALSE(solver.Initialize({ 0.5 }, LesionGoals(), settings));
+  EXPECT_NE(solver.GetMessage().find("settings"), std::string::npos);
+
+  // A distribution whose length differs from the histogram's bins stops the run.
+  VisibilityGoal goal;
+  goal.Kind = GoalKind::Distribution;
+  goal.Distribution = { 1.0, 1.0, 1.0 };
+  ASSERT_TRUE(solver.Initialize({ 0.5, 0.5 }, { goal }, OptimizerSettings()));
+  solver.SetEvaluation(TwoRays(solver.GetNextOpacities()));
+  EXPECT_EQ(solver.GetStopReason(), StopReason::InvalidEvaluation);
+  EXPECT_NE(solver.GetMessage().find("3 entries"), std::string::npos);
+}
+
+TEST(TransferFunctionOptimizer, GoalLabels)
+{
+  const std::string names[2] = { "CT", "PET" };
+  EXPECT_EQ(GoalLabel(LesionGoals()[0], names), "PET 3 to 10 in ROI share >= 0.6");
+  EXPECT_EQ(GoalLabel(LesionGoals()[1], names), "CT -1000 to 300 kept >= 0.3");
+}
+
+} // namespace
