@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
-  vtkDualVisibilityVolumeMapper)
+  vtkDualVisibilityVolumeMapper
+  vtkVisibilityTransferFunctionOptimizer)
 
 # GLSL lives in .glsl files, turned into C strings at build time.
 set(shaders

@@ -61,7 +61,8 @@ add_executable(DualVisibilityRenderingTests
   Cxx/TestDualVisibilityMapperHardening.cxx
   Cxx/TestEmptySpaceSkipping.cxx
   Cxx/TestEmptySpaceSkippingRealData.cxx
-  Cxx/TestLevelOfDetail.cxx)
+  Cxx/TestLevelOfDetail.cxx
+  Cxx/TestTransferFunctionOptimizer.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering DualVisibility::IO
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore

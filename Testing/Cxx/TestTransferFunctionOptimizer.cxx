@@ -1,0 +1,438 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Visibility-driven transfer-function optimisation (issue 12) on the phantom: whole-body
+// front view, a CT opacity so high that the thigh sarcoma is occluded (its share of visible
+// PET inside a box around it under 10 %). Optimising the CT opacities must lift that share
+// above the goal while the CT keeps its context, with the CPU reference and with the GPU
+// mapper; shares before and after are measured here independently, with the reference.
+#include "dualvisGPUScene.h"
+#include "dualvisTestScenes.h"
+#include "vtkDualVisibilityHistogramFilter.h"
+#include "vtkDualVisibilityVolumeMapper.h"
+#include "vtkVisibilityTransferFunctionOptimizer.h"
+
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkRenderWindow.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkVolumeProperty.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+using namespace dualvis::test;
+
+namespace
+{
+
+constexpr int Width = 96, Height = 128;
+constexpr double SampleDistance = 4.0;
+constexpr double LesionShareGoal = 0.15; // the best share on this view is about 0.19
+constexpr double ContextGoal = 0.3;
+// A box around the thigh sarcoma (vtkPETCTPhantomSource: centre (-100, -25, 160), radii
+// 38 x 35 x 45 mm).
+const double LesionBox[6] = { -145, -55, -65, 15, 110, 210 };
+
+/// CT opacity: air transparent, fat, soft tissue and bone nearly opaque (the sarcoma hidden).
+vtkSmartPointer<vtkVolumeProperty> OccludingCT(double softTissue = 0.9)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1000, 0.0);
+  opacity->AddPoint(-300, 0.0);
+  opacity->AddPoint(-100, softTissue);
+  opacity->AddPoint(100, softTissue);
+  opacity->AddPoint(300, softTissue);
+  opacity->AddPoint(1400, 0.8);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(-1000, 1, 1, 1);
+  colour->AddRGBPoint(1400, 1, 1, 1);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetScalarOpacityUnitDistance(8.0);
+  property->SetInterpolationTypeToLinear();
+  return property;
+}
+
+using Nodes = std::vector<std::array<double, 4>>;
+
+Nodes NodesOf(vtkVolumeProperty* property)
+{
+  Nodes nodes;
+  vtkPiecewiseFunction* f = property->GetScalarOpacity();
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    std::array<double, 4> node;
+    f->GetNodeValue(i, node.data());
+    nodes.push_back(node);
+  }
+  return nodes;
+}
+
+/// The scene: the phantom pair, the occluding CT, the front view, bins fixed so that CPU and
+/// GPU tables line up.
+struct OccludedLesion
+{
+  PhantomPair Pair;
+  vtkSmartPointer<vtkVolumeProperty> CT = OccludingCT();
+  vtkNew<vtkCamera> Camera;
+  vtkNew<vtkDualVisibilityHistogramFilter> Reference;
+
+  OccludedLesion()
+  {
+    FrontView(this->Camera);
+    this->Reference->SetFirstVolumeData(this->Pair.CT);
+    this->Reference->SetSecondVolumeData(this->Pair.PET);
+    this->Reference->SetVolumeProperty(0, this->CT);
+    this->Reference->SetVolumeProperty(1, this->Pair.PETProperty);
+    this->Reference->SetCamera(this->Camera);
+    this->Reference->SetImageSize(Width, Height);
+    this->Reference->SetSampleDistance(SampleDistance);
+    SetBins(this->Reference.GetPointer());
+  }
+
+  template <typename T>
+  static void SetBins(T* producer)
+  {
+    producer->SetNumberOfBins(64);
+    producer->SetHistogramRange(0, -1000, 1400);
+    producer->SetHistogramRange(1, 0, 16);
+    producer->SetROIBounds(LesionBox);
+    producer->SetROIEnabled(true);
+  }
+
+  /// Visibility of @a modality's values in [low, high], in the box or in the whole view,
+  /// from a fresh CPU reference render of the current functions.
+  double Visibility(int modality, double low, double high, bool inBox)
+  {
+    this->Reference->SetROIEnabled(inBox);
+    this->Reference->Modified();
+    this->Reference->Update();
+    vtkTable* table = this->Reference->GetHistogramTable();
+    const std::string name = modality == 0 ? "CT" : "PET";
+    auto* values = vtkDataArray::SafeDownCast(table->GetColumnByName((name + " value").c_str()));
+    auto* vis = vtkDataArray::SafeDownCast(table->GetColumnByName((name + " visibility").c_str()));
+    double sum = 0.0;
+    for (vtkIdType r = 0; values && vis && r < table->GetNumberOfRows(); ++r)
+    {
+      const double v = values->GetComponent(r, 0);
+      sum += (v >= low && v <= high) ? vis->GetComponent(r, 0) : 0.0;
+    }
+    this->Reference->SetROIEnabled(true);
+    return sum;
+  }
+
+  double LesionShare()
+  {
+    return this->Visibility(1, 3, 16, true) / this->Visibility(1, -1e9, 1e9, false);
+  }
+  double CTContext() { return this->Visibility(0, -200, 300, false); }
+};
+
+void AddGoals(vtkVisibilityTransferFunctionOptimizer* optimizer)
+{
+  optimizer->AddMinimumShareGoal(1, 3, 16, true, LesionShareGoal); // the sarcoma's uptake
+  optimizer->AddKeepGoal(
+    0, -200, 300, false, ContextGoal); // fat to soft tissue; bone may be hidden
+}
+
+std::vector<double> Column(vtkTable* table, const std::string& name)
+{
+  std::vector<double> values;
+  auto* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name.c_str()));
+  for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+  {
+    values.push_back(array->GetComponent(r, 0));
+  }
+  return values;
+}
+
+/// What every successful run must satisfy, whichever evaluator ran it.
+void ExpectAGoodRun(vtkVisibilityTransferFunctionOptimizer* optimizer, const Nodes& before,
+  const Nodes& after, const char* what)
+{
+  SCOPED_TRACE(what);
+  EXPECT_TRUE(optimizer->GetGoalsMet()) << optimizer->GetStopReason();
+  EXPECT_LE(optimizer->GetNumberOfIterations(), optimizer->GetMaximumIterations());
+  EXPECT_GE(optimizer->GetNumberOfIterations(), 1);
+  const std::vector<double> energy = Column(optimizer->GetHistoryTable(), "energy");
+  ASSERT_EQ(energy.size(), static_cast<std::size_t>(optimizer->GetNumberOfIterations() + 1));
+  for (std::size_t i = 1; i < energy.size(); ++i)
+  {
+    EXPECT_LT(energy[i], energy[i - 1]) << "the energy rose at iteration " << i;
+  }
+  ASSERT_EQ(before.size(), after.size());
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    EXPECT_EQ(before[i][0], after[i][0]) << "point " << i << " moved";
+    EXPECT_EQ(before[i][2], after[i][2]) << "point " << i << " midpoint";
+    EXPECT_EQ(before[i][3], after[i][3]) << "point " << i << " sharpness";
+    EXPECT_GE(after[i][1], 0.0);
+    EXPECT_LE(after[i][1], 1.0);
+  }
+}
+
+} // namespace
+
+TEST(TransferFunctionOptimizer, CPULiftsTheOccludedThighLesion)
+{
+  OccludedLesion scene;
+  const double startShare = scene.LesionShare();
+  const double startContext = scene.CTContext();
+  ASSERT_LT(startShare, 0.10) << "the sarcoma must start occluded";
+  const Nodes before = NodesOf(scene.CT);
+  const Nodes petBefore = NodesOf(scene.Pair.PETProperty);
+
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetReference(scene.Reference);
+  AddGoals(optimizer);
+  ASSERT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  ExpectAGoodRun(optimizer, before, NodesOf(scene.CT), "CPU");
+
+  // The goals, checked on a fresh render of the functions the optimiser left.
+  EXPECT_GE(scene.LesionShare(), LesionShareGoal);
+  EXPECT_GE(scene.CTContext() / startContext, ContextGoal);
+  EXPECT_EQ(NodesOf(scene.Pair.PETProperty), petBefore) << "the PET was not to be optimised";
+  // The history's last shares are those of the functions applied.
+  const std::vector<double> share =
+    Column(optimizer->GetHistoryTable(), optimizer->GetGoalLabel(0));
+  ASSERT_FALSE(share.empty());
+  EXPECT_NEAR(share.front(), startShare, 1e-9);
+  EXPECT_NEAR(share.back(), scene.LesionShare(), 1e-9);
+  // The ROI switch is left as it was found.
+  EXPECT_TRUE(scene.Reference->GetROIEnabled());
+  std::cout << "CPU: " << optimizer->GetNumberOfIterations() << " iterations, "
+            << optimizer->GetNumberOfRenders() << " renders, share " << startShare << " -> "
+            << share.back() << "\n";
+}
+
+TEST(TransferFunctionOptimizer, SameRunTwiceGivesIdenticalHistories)
+{
+  std::vector<std::vector<double>> columns[2];
+  for (int run = 0; run < 2; ++run)
+  {
+    OccludedLesion scene;
+    vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+    optimizer->SetReference(scene.Reference);
+    AddGoals(optimizer);
+    optimizer->SetMaximumIterations(3);
+    optimizer->Optimize();
+    for (const std::string& name : { std::string("energy"), optimizer->GetGoalLabel(0),
+           optimizer->GetGoalLabel(1), std::string("renders") })
+    {
+      columns[run].push_back(Column(optimizer->GetHistoryTable(), name));
+    }
+    columns[run].push_back({});
+    for (const auto& node : NodesOf(scene.CT))
+    {
+      columns[run].back().push_back(node[1]);
+    }
+  }
+  ASSERT_FALSE(columns[0][0].empty());
+  EXPECT_EQ(columns[0], columns[1]); // bit for bit; only "seconds" may differ
+}
+
+TEST(TransferFunctionOptimizer, LargeLambdaLeavesTheFunctionsUnchanged)
+{
+  OccludedLesion scene;
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetReference(scene.Reference);
+  AddGoals(optimizer);
+  optimizer->SetLambda(1e6);
+  EXPECT_FALSE(optimizer->Optimize());
+  EXPECT_EQ(NodesOf(scene.CT), before);
+  EXPECT_EQ(optimizer->GetNumberOfIterations(), 0);
+  EXPECT_NE(std::string(optimizer->GetStopReason()).find("converged"), std::string::npos)
+    << optimizer->GetStopReason();
+}
+
+TEST(TransferFunctionOptimizer, GoalAlreadyMetGivesZeroIterations)
+{
+  OccludedLesion scene;
+  scene.CT = OccludingCT(0.2);
+  scene.Reference->SetVolumeProperty(0, scene.CT);
+  ASSERT_GE(scene.LesionShare(), LesionShareGoal);
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetReference(scene.Reference);
+  AddGoals(optimizer);
+  EXPECT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  EXPECT_EQ(optimizer->GetNumberOfIterations(), 0);
+  EXPECT_EQ(optimizer->GetNumberOfEvaluations(), 1);
+  EXPECT_EQ(optimizer->GetNumberOfRenders(), 2); // whole view and ROI
+  EXPECT_EQ(NodesOf(scene.CT), before);
+  EXPECT_EQ(optimizer->GetHistoryTable()->GetNumberOfRows(), 1);
+}
+
+TEST(TransferFunctionOptimizer, OnlyTheChosenPointsMove)
+{
+  OccludedLesion scene;
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetReference(scene.Reference);
+  AddGoals(optimizer);
+  vtkNew<vtkIdList> points; // fat and soft tissue only
+  points->InsertNextId(2);
+  points->InsertNextId(3);
+  optimizer->SetOptimizedPoints(0, points);
+  optimizer->Optimize();
+  EXPECT_EQ(optimizer->GetNumberOfVariables(), 2);
+  const Nodes after = NodesOf(scene.CT);
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    if (i != 2 && i != 3)
+    {
+      EXPECT_EQ(after[i], before[i]) << "point " << i;
+    }
+  }
+  EXPECT_NE(after[2][1], before[2][1]);
+}
+
+TEST(TransferFunctionOptimizer, BadInputIsRefusedOrStopsNamingTheProblem)
+{
+  OccludedLesion scene;
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<MessageRecorder> messages;
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  messages->Observe(optimizer);
+  AddGoals(optimizer);
+
+  // ROI goals while the reference counts the whole view.
+  optimizer->SetReference(scene.Reference);
+  scene.Reference->SetROIEnabled(false);
+  EXPECT_FALSE(optimizer->Initialize());
+  EXPECT_TRUE(messages->HasError("the evaluator's ROI is off")) << messages->Summary();
+  scene.Reference->SetROIEnabled(true);
+
+  // A control point that does not exist.
+  vtkNew<vtkIdList> points;
+  points->InsertNextId(17);
+  optimizer->SetOptimizedPoints(0, points);
+  EXPECT_FALSE(optimizer->Initialize());
+  EXPECT_TRUE(messages->HasError("control point 17 does not exist")) << messages->Summary();
+  optimizer->SetOptimizedPoints(0, nullptr);
+
+  // The CT is to be optimised, but there is no CT volume property (and no reference).
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> external;
+  messages->Observe(external);
+  external->AddMinimumShareGoal(1, 3, 16, false, 0.5);
+  EXPECT_FALSE(external->Initialize());
+  EXPECT_TRUE(messages->HasError("is to be optimised but has no volume property"))
+    << messages->Summary();
+  EXPECT_FALSE(external->Step()); // not initialised: nothing happens
+
+  // Driven by the caller: an invalid table stops the run, warns and keeps the start.
+  external->SetVolumeProperty(0, scene.CT);
+  ASSERT_TRUE(external->Initialize());
+  EXPECT_FALSE(external->NeedsROI());
+  EXPECT_TRUE(external->NeedsWholeView());
+  external->ApplyNextOpacities();
+  vtkNew<vtkTable> invalid;
+  vtkNew<vtkStringArray> reason;
+  reason->SetName("InvalidReason");
+  reason->InsertNextValue("blend mode is not composite");
+  invalid->GetFieldData()->AddArray(reason);
+  external->SetEvaluation(invalid, nullptr);
+  EXPECT_TRUE(external->IsDone());
+  EXPECT_NE(
+    std::string(external->GetStopReason()).find("blend mode is not composite"), std::string::npos)
+    << external->GetStopReason();
+  EXPECT_TRUE(messages->HasWarning("best opacities so far kept")) << messages->Summary();
+  EXPECT_EQ(NodesOf(scene.CT), before);
+
+  // A table without the PET columns a goal needs.
+  ASSERT_TRUE(external->Initialize());
+  scene.Reference->SetSecondVolumeData(nullptr);
+  scene.Reference->SetROIEnabled(false);
+  scene.Reference->Update();
+  external->SetEvaluation(scene.Reference->GetHistogramTable(), nullptr);
+  EXPECT_NE(
+    std::string(external->GetStopReason()).find("no \"PET visibility\" column"), std::string::npos)
+    << external->GetStopReason();
+}
+
+TEST(TransferFunctionOptimizer, GPUAndCPUEndAlike)
+{
+  OccludedLesion cpuScene;
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> cpu;
+  cpu->SetReference(cpuScene.Reference);
+  AddGoals(cpu);
+  ASSERT_TRUE(cpu->Optimize()) << cpu->GetStopReason();
+
+  OccludedLesion gpuScene;
+  const Nodes before = NodesOf(gpuScene.CT);
+  GPUScene gpu(gpuScene.Pair.CT, gpuScene.Pair.PET, gpuScene.CT, gpuScene.Pair.PETProperty, Width,
+    Height, SampleDistance);
+  FrontView(gpu.Camera);
+  OccludedLesion::SetBins(gpu.Mapper);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetRenderWindow(gpu.Window);
+  optimizer->SetMapper(gpu.Mapper);
+  optimizer->SetVolumeProperty(0, gpuScene.CT);
+  AddGoals(optimizer);
+  ASSERT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  ExpectAGoodRun(optimizer, before, NodesOf(gpuScene.CT), "GPU");
+  EXPECT_GE(gpuScene.LesionShare(), LesionShareGoal - 0.01); // checked by the CPU reference
+
+  const Nodes a = NodesOf(cpuScene.CT), b = NodesOf(gpuScene.CT);
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    EXPECT_NEAR(a[i][1], b[i][1], 0.02) << "CT point " << i;
+  }
+  std::cout << "GPU: " << optimizer->GetNumberOfIterations() << " iterations, "
+            << optimizer->GetNumberOfRenders() << " renders; CPU: " << cpu->GetNumberOfIterations()
+            << ", " << cpu->GetNumberOfRenders() << "\n";
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    std::cout << "  point " << i << ": CPU " << a[i][1] << " GPU " << b[i][1] << "\n";
+  }
+}
+
+TEST(TransferFunctionOptimizer, GPUCoarseGradientsEndExact)
+{
+  OccludedLesion scene;
+  GPUScene gpu(
+    scene.Pair.CT, scene.Pair.PET, scene.CT, scene.Pair.PETProperty, Width, Height, SampleDistance);
+  FrontView(gpu.Camera);
+  OccludedLesion::SetBins(gpu.Mapper);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetRenderWindow(gpu.Window);
+  optimizer->SetMapper(gpu.Mapper);
+  optimizer->SetVolumeProperty(0, scene.CT);
+  optimizer->SetCoarseImageSampleDistance(2.0);
+  AddGoals(optimizer);
+  ASSERT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  EXPECT_EQ(gpu.Mapper->GetImageSampleDistance(), 1.0f) << "the mapper's setting restored";
+  // The last accepted point was an exact render: the history's share equals a new exact one.
+  gpu.Mapper->SetROIEnabled(false);
+  gpu.Render();
+  const double whole = gpu.Mapper->GetTotalVisibility(1);
+  gpu.Mapper->SetROIEnabled(true);
+  gpu.Render();
+  ASSERT_FALSE(gpu.Mapper->GetLastRenderApproximate());
+  vtkTable* table = gpu.Mapper->GetHistogramTable();
+  const std::vector<double> values = Column(table, "PET value");
+  const std::vector<double> vis = Column(table, "PET visibility");
+  double inBox = 0.0;
+  for (std::size_t r = 0; r < values.size(); ++r)
+  {
+    inBox += (values[r] >= 3 && values[r] <= 16) ? vis[r] : 0.0;
+  }
+  const std::vector<double> share =
+    Column(optimizer->GetHistoryTable(), optimizer->GetGoalLabel(0));
+  ASSERT_FALSE(share.empty());
+  EXPECT_NEAR(share.back(), inBox / whole, 1e-9);
+  EXPECT_GE(share.back(), LesionShareGoal);
+}
