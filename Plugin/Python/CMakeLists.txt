@@ -2,6 +2,7 @@
 set(package_dir "${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}/dualvisibility")
 set(python_files
   __init__.py
+  _optimize.py
   pv.py)
 foreach (file IN LISTS python_files)
   configure_file("dualvisibility/${file}" "${package_dir}/${file}" COPYONLY)

@@ -493,3 +493,6 @@ def _plot_sweep(rows, settings, pet_range, path):
                       bbox_to_anchor=(0.5, -0.18), ncol=3, fontsize=8, frameon=False)
     figure.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(figure)
+
+# Visibility-driven transfer-function optimisation (issue 12): pv.optimize_transfer_functions.
+from ._optimize import optimize_transfer_functions, plot_history  # noqa: E402,F401

@@ -1,0 +1,239 @@
+"""Visibility-driven transfer-function optimisation on a ParaView display (issue 12, part 3):
+pv.optimize_transfer_functions drives vtkVisibilityTransferFunctionOptimizer one render at a
+time (its ask/tell API) on the display's own opacity functions, so the result is what the
+Color Map Editor and the Dual Visibility panel show, and one Edit > Undo takes it back.
+
+    result = pv.optimize_transfer_functions(display, goals=[
+        {"modality": "PET", "range": (3, 10), "in_roi": True, "at_least_share": 0.6},
+        {"modality": "CT", "range": (-200, 300), "keep_at_least": 0.3}],
+        max_iterations=20, csv_path="history.csv", plot_path="history.png")
+"""
+import csv
+
+from paraview import simple
+
+from .DualVisibilityRendering import vtkVisibilityTransferFunctionOptimizer
+
+_MODALITIES = {"CT": 0, "PET": 1}
+_GOAL_KINDS = ("at_least_share", "at_most_share", "keep_at_least", "distribution")
+
+
+def _modality_index(name):
+    if name not in _MODALITIES:
+        raise ValueError("modality must be 'CT' or 'PET', not %r" % (name,))
+    return _MODALITIES[name]
+
+
+def _opacity_proxy(display, modality):
+    return display.ScalarOpacityFunction if modality == 0 else display.PETScalarOpacityFunction
+
+
+def _local_property(proxy):
+    """A vtkVolumeProperty whose opacity function copies the proxy's Points."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkVolumeProperty
+    points = list(proxy.Points)
+    function = vtkPiecewiseFunction()
+    for i in range(0, len(points), 4):
+        function.AddPoint(points[i], points[i + 1], points[i + 2], points[i + 3])
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(function)
+    return prop
+
+
+def _write_back(prop, proxy):
+    """The local function's opacities into the proxy's Points (positions untouched)."""
+    points = list(proxy.Points)
+    function = prop.GetScalarOpacity()
+    node = [0.0] * 4
+    changed = False
+    for i in range(function.GetSize()):
+        function.GetNodeValue(i, node)
+        if points[4 * i + 1] != node[1]:
+            points[4 * i + 1] = node[1]
+            changed = True
+    if changed:
+        proxy.Points = points
+
+
+def _add_goal(optimizer, goal):
+    kinds = [k for k in _GOAL_KINDS if k in goal]
+    if len(kinds) != 1:
+        raise ValueError("a goal needs exactly one of %s: %r" % (", ".join(_GOAL_KINDS), goal))
+    kind = kinds[0]
+    modality = _modality_index(goal.get("modality", "PET"))
+    in_roi = bool(goal.get("in_roi", False))
+    weight = float(goal.get("weight", 1.0))
+    if kind == "distribution":
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        target = vtkDoubleArray()
+        for value in goal["distribution"]:
+            target.InsertNextValue(float(value))
+        return optimizer.AddDistributionGoal(modality, in_roi, target, weight)
+    if "range" not in goal:
+        raise ValueError("a %s goal needs a value range: %r" % (kind, goal))
+    low, high = (float(v) for v in goal["range"])
+    add = {"at_least_share": optimizer.AddMinimumShareGoal,
+           "at_most_share": optimizer.AddMaximumShareGoal,
+           "keep_at_least": optimizer.AddKeepGoal}[kind]
+    return add(modality, low, high, in_roi, float(goal[kind]), weight)
+
+
+class _OneUndoSet:
+    """Where the application records undo (the GUI and its Python shell), the renders of the
+    run are not recorded (the builder ignores them) and the run becomes one undo set: the
+    start opacities to the best ones. Plain pvpython records no undo; nothing is done then."""
+
+    def __init__(self, label, proxies):
+        from paraview.modules.vtkRemotingServerManager import vtkSMProxyManager
+        self.builder = vtkSMProxyManager.GetProxyManager().GetUndoStackBuilder()
+        self.label = label
+        self.proxies = [p for p in proxies if p is not None]
+        self.start = [list(p.Points) for p in self.proxies]
+
+    def __enter__(self):
+        if self.builder is not None:
+            self.ignored = self.builder.GetIgnoreAllChanges()
+            self.builder.SetIgnoreAllChanges(True)
+        return self
+
+    def __exit__(self, *args):
+        if self.builder is None:
+            return
+        final = [list(p.Points) for p in self.proxies]
+        for proxy, points in zip(self.proxies, self.start):
+            proxy.Points = points
+        self.builder.SetIgnoreAllChanges(self.ignored)
+        self.builder.Begin(self.label)
+        for proxy, points in zip(self.proxies, final):
+            proxy.Points = points
+        self.builder.EndAndPushToStack()
+
+
+def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT",),
+                                points=None, penalty_weight=0.01, kullback_leibler=False,
+                                view=None, csv_path=None, plot_path=None, on_progress=None,
+                                **settings):
+    """Adjusts the opacities at the existing control points of the display's CT (and/or PET)
+    opacity function until the goals hold, rendering the display's view from its camera.
+
+    goals: dicts with "modality" ("CT" or "PET"), "range" (low, high in HU or SUV), "in_roi"
+    (count inside the display's ROI box only; it must be on) and one of "at_least_share" /
+    "at_most_share" (of all of that modality's visible values), "keep_at_least" (of its
+    visibility at the start) or "distribution" (a target per bin), optionally "weight".
+    optimize: the modalities whose opacities change; points: {"CT": [indices]} to change
+    only those control points. penalty_weight is lambda (the price of leaving the start).
+    Other keyword settings go to the optimiser by name (FiniteDifferenceStep, InitialStep,
+    MinimumStep, Tolerance, Margin). on_progress(optimizer) is called after every render
+    pair; return True from it to cancel.
+
+    Returns a dict: goals_met, stop_reason, iterations, renders, start and best opacities,
+    history (rows of {"iteration", "energy", <goal label>..., "renders", "seconds"}), and
+    writes the history to csv_path and its plot to plot_path."""
+    view = view or simple.GetActiveView()
+    from . import pv
+    optimizer = vtkVisibilityTransferFunctionOptimizer()
+    names = (getattr(display, "CTName", "CT") or "CT", getattr(display, "PETName", "PET") or "PET")
+    proxies, props = [], []
+    for m in range(2):
+        optimizer.SetModalityName(m, names[m])
+        proxy = _opacity_proxy(display, m)
+        proxies.append(proxy)
+        props.append(_local_property(proxy) if proxy is not None else None)
+        if props[m] is not None:
+            optimizer.SetVolumeProperty(m, props[m])
+    chosen = set(_modality_index(name) for name in optimize)
+    for m in range(2):
+        optimizer.SetOptimizeModality(m, m in chosen)
+    for name, indices in (points or {}).items():
+        from vtkmodules.vtkCommonCore import vtkIdList
+        ids = vtkIdList()
+        for i in indices:
+            ids.InsertNextId(int(i))
+        optimizer.SetOptimizedPoints(_modality_index(name), ids)
+    for goal in goals:
+        _add_goal(optimizer, goal)
+    optimizer.SetMaximumIterations(int(max_iterations))
+    optimizer.SetLambda(float(penalty_weight))
+    optimizer.SetUseKullbackLeibler(bool(kullback_leibler))
+    for key, value in settings.items():
+        setter = getattr(optimizer, "Set" + key, None)
+        if setter is None:
+            raise ValueError("unknown optimiser setting %r" % (key,))
+        setter(value)
+    if not optimizer.Initialize():
+        raise RuntimeError("cannot optimise: " + optimizer.GetStopReason())
+    use_roi = display.UseROI
+    if optimizer.NeedsROI() and not use_roi:
+        raise ValueError("goals count inside the ROI, but the display's ROI box is off "
+                         "(pv.set_roi_box(display, centre, size) first)")
+
+    with _OneUndoSet("Optimise transfer functions", [proxies[m] for m in chosen]):
+        try:
+            while not optimizer.IsDone():
+                optimizer.ApplyNextOpacities()
+                for m in range(2):
+                    if m in chosen:
+                        _write_back(props[m], proxies[m])
+                tables = [None, None]
+                for index, needed in enumerate((optimizer.NeedsWholeView(),
+                                                optimizer.NeedsROI())):
+                    if needed:
+                        display.UseROI = index
+                        tables[index] = pv.histogram_table(display, view)
+                optimizer.SetEvaluation(tables[0], tables[1])
+                if on_progress is not None and on_progress(optimizer):
+                    optimizer.Cancel()
+        finally:
+            if not optimizer.IsDone():
+                optimizer.Cancel()  # an exception: the best opacities so far
+            display.UseROI = use_roi
+            for m in range(2):
+                if m in chosen:
+                    _write_back(props[m], proxies[m])
+    simple.Render(view)
+
+    history = pv.table_columns(optimizer.GetHistoryTable())
+    columns = list(history)
+    rows = [{c: history[c][r] for c in columns}
+            for r in range(optimizer.GetHistoryTable().GetNumberOfRows())]
+    labels = [optimizer.GetGoalLabel(g) for g in range(optimizer.GetNumberOfGoals())]
+    if csv_path:
+        with open(csv_path, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=columns)
+            writer.writeheader()
+            writer.writerows(rows)
+    if plot_path:
+        plot_history(rows, labels, plot_path)
+    count = optimizer.GetNumberOfVariables()
+    return {"goals_met": optimizer.GetGoalsMet(), "stop_reason": optimizer.GetStopReason(),
+            "iterations": optimizer.GetNumberOfIterations(),
+            "renders": optimizer.GetNumberOfRenders(), "goal_labels": labels,
+            "start": [optimizer.GetStartOpacity(i) for i in range(count)],
+            "best": [optimizer.GetBestOpacity(i) for i in range(count)], "history": rows}
+
+
+def plot_history(rows, labels, path):
+    """Energy (left axis, log) and each goal's share or kept fraction (right axis) against
+    the iteration."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, energy_axis = plt.subplots(figsize=(7, 4))
+    x = [row["iteration"] for row in rows]
+    lines = energy_axis.plot(x, [max(row["energy"], 1e-12) for row in rows], "o-", color="black",
+                             label="energy")
+    energy_axis.set_yscale("log")
+    energy_axis.set_xlabel("iteration")
+    energy_axis.set_ylabel("energy")
+    energy_axis.set_xticks(x)
+    share_axis = energy_axis.twinx()
+    for label, colour in zip(labels, ("darkorange", "steelblue", "seagreen", "firebrick")):
+        lines += share_axis.plot(x, [row[label] for row in rows], "s--", color=colour,
+                                 label=label)
+    share_axis.set_ylabel("share / kept fraction")
+    share_axis.set_ylim(0, max([1.0] + [row[label] for row in rows for label in labels]))
+    energy_axis.legend(lines, [line.get_label() for line in lines], loc="upper center",
+                       bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize=8, frameon=False)
+    figure.savefig(path, dpi=100, bbox_inches="tight")
+    plt.close(figure)
