@@ -25,3 +25,11 @@ if (TARGET DualVisibility::IO)
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
 dualvis_add_gpu_benchmark(BenchmarkLevelOfDetail)
+# Visibility-driven transfer-function optimisation (issue 12): phantom and STS_001.
+dualvis_add_gpu_benchmark(BenchmarkTransferFunctionOptimizer)
+target_link_libraries(BenchmarkTransferFunctionOptimizer PRIVATE VTK::IOImage VTK::IOCore)
+if (TARGET DualVisibility::IO)
+  target_link_libraries(BenchmarkTransferFunctionOptimizer PRIVATE DualVisibility::IO)
+  target_compile_definitions(BenchmarkTransferFunctionOptimizer PRIVATE DUALVISIBILITY_HAVE_IO
+    "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
+endif ()
