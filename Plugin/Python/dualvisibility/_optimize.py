@@ -213,27 +213,38 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
             "best": [optimizer.GetBestOpacity(i) for i in range(count)], "history": rows}
 
 
+def _target_of(label):
+    """The target at the end of a goal label ("... share >= 0.6"), or None."""
+    import re
+    match = re.search(r"[<>]= ([-+0-9.eE]+)$", label)
+    return float(match.group(1)) if match else None
+
+
 def plot_history(rows, labels, path):
-    """Energy (left axis, log) and each goal's share or kept fraction (right axis) against
-    the iteration."""
+    """The energy (log scale) and, below it, each goal's share or kept fraction with its
+    target (dotted), against the iteration: one panel each, so that a share of 0.05 and a kept
+    fraction of 0.4 are both readable."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    figure, energy_axis = plt.subplots(figsize=(7, 4))
+    figure, axes = plt.subplots(1 + len(labels), 1, sharex=True,
+                                figsize=(6, 2.0 + 1.6 * len(labels)))
+    axes = list(axes) if len(labels) else [axes]
     x = [row["iteration"] for row in rows]
-    lines = energy_axis.plot(x, [max(row["energy"], 1e-12) for row in rows], "o-", color="black",
-                             label="energy")
-    energy_axis.set_yscale("log")
-    energy_axis.set_xlabel("iteration")
-    energy_axis.set_ylabel("energy")
-    energy_axis.set_xticks(x)
-    share_axis = energy_axis.twinx()
-    for label, colour in zip(labels, ("darkorange", "steelblue", "seagreen", "firebrick")):
-        lines += share_axis.plot(x, [row[label] for row in rows], "s--", color=colour,
-                                 label=label)
-    share_axis.set_ylabel("share / kept fraction")
-    share_axis.set_ylim(0, max([1.0] + [row[label] for row in rows for label in labels]))
-    energy_axis.legend(lines, [line.get_label() for line in lines], loc="upper center",
-                       bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize=8, frameon=False)
-    figure.savefig(path, dpi=100, bbox_inches="tight")
+    axes[0].plot(x, [max(row["energy"], 1e-12) for row in rows], "o-", color="black")
+    axes[0].set_yscale("log")
+    axes[0].set_ylabel("energy")
+    for axis, label, colour in zip(axes[1:], labels,
+                                   ("darkorange", "steelblue", "seagreen", "firebrick") * 4):
+        axis.plot(x, [row[label] for row in rows], "s-", color=colour)
+        target = _target_of(label)
+        if target is not None:
+            axis.axhline(target, color=colour, linestyle=":", label="target %g" % target)
+            axis.legend(loc="best", fontsize=8, frameon=False)
+        axis.set_title(label, fontsize=9)
+        axis.set_ylim(bottom=0)
+    axes[-1].set_xlabel("iteration")
+    axes[-1].set_xticks(x)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
     plt.close(figure)
