@@ -34,7 +34,8 @@ struct vtkVisibilityTransferFunctionOptimizer::vtkInternals
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkDualVisibilityVolumeMapper> Mapper;
   vtkSmartPointer<vtkDualVisibilityHistogramFilter> Reference;
-  vtkSmartPointer<vtkVolumeProperty> Properties[2];
+  vtkSmartPointer<vtkVolumeProperty> Properties[2]; // as set
+  vtkSmartPointer<vtkVolumeProperty> Active[2];     // as Initialize resolved them
   bool Optimize[2] = { true, false };
   std::vector<vtkIdType> Points[2]; // empty: every control point
   std::string Names[2];             // empty: the evaluator's, else "CT" / "PET"
@@ -52,7 +53,7 @@ struct vtkVisibilityTransferFunctionOptimizer::vtkInternals
 
   vtkPiecewiseFunction* Opacity(int modality)
   {
-    return this->Properties[modality] ? this->Properties[modality]->GetScalarOpacity() : nullptr;
+    return this->Active[modality] ? this->Active[modality]->GetScalarOpacity() : nullptr;
   }
 
   void Write(const std::vector<double>& opacities)
@@ -282,9 +283,10 @@ bool vtkVisibilityTransferFunctionOptimizer::Initialize()
   }
   for (int m = 0; m < 2; ++m)
   {
-    if (!in.Properties[m] && in.Reference)
+    in.Active[m] = in.Properties[m];
+    if (!in.Active[m] && in.Reference)
     {
-      in.Properties[m] = in.Reference->GetVolumeProperty(m);
+      in.Active[m] = in.Reference->GetVolumeProperty(m);
     }
     if (!in.Names[m].empty())
     {
