@@ -436,3 +436,81 @@ TEST(TransferFunctionOptimizer, GPUCoarseGradientsEndExact)
   EXPECT_NEAR(share.back(), inBox / whole, 1e-9);
   EXPECT_GE(share.back(), LesionShareGoal);
 }
+
+namespace
+{
+/// What a Qt panel would do: count progress, cancel after a number of evaluations.
+class CancelAfter : public vtkCommand
+{
+public:
+  static CancelAfter* New() { return new CancelAfter; }
+  void Execute(vtkObject* caller, unsigned long event, void* data) override
+  {
+    auto* optimizer = static_cast<vtkVisibilityTransferFunctionOptimizer*>(caller);
+    if (event == vtkCommand::ProgressEvent)
+    {
+      this->Progress.push_back(*static_cast<double*>(data));
+      if (static_cast<int>(this->Progress.size()) == this->Limit)
+      {
+        optimizer->Cancel();
+      }
+    }
+    else if (event == vtkVisibilityTransferFunctionOptimizer::StepAcceptedEvent)
+    {
+      ++this->Accepted;
+    }
+  }
+  std::vector<double> Progress;
+  int Accepted = 0;
+  int Limit = 0;
+};
+} // namespace
+
+TEST(TransferFunctionOptimizer, StepByStepWithProgressAndCancel)
+{
+  OccludedLesion scene;
+  // The run without cancelling, for the evaluation count of its first accepted step.
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> full;
+  full->SetReference(scene.Reference);
+  AddGoals(full);
+  vtkNew<CancelAfter> watch;
+  full->AddObserver(vtkCommand::ProgressEvent, watch);
+  full->AddObserver(vtkVisibilityTransferFunctionOptimizer::StepAcceptedEvent, watch);
+  ASSERT_TRUE(full->Initialize());
+  int steps = 0;
+  while (full->Step())
+  {
+    ++steps;
+  }
+  EXPECT_EQ(static_cast<int>(watch->Progress.size()), full->GetNumberOfEvaluations());
+  EXPECT_EQ(steps + 1, full->GetNumberOfEvaluations()); // the last Step() returned false
+  EXPECT_EQ(watch->Accepted, full->GetNumberOfIterations());
+  EXPECT_EQ(watch->Progress.back(), 1.0);
+  for (std::size_t i = 1; i < watch->Progress.size(); ++i)
+  {
+    EXPECT_GE(watch->Progress[i], watch->Progress[i - 1]);
+  }
+  const std::vector<double> renders = Column(full->GetHistoryTable(), "renders");
+  ASSERT_GE(renders.size(), 3u);
+
+  // Cancelled after the first accepted step's evaluation: that step's opacities stay.
+  scene.CT->GetScalarOpacity()->DeepCopy(OccludingCT()->GetScalarOpacity());
+  const Nodes start = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> cancelled;
+  cancelled->SetReference(scene.Reference);
+  AddGoals(cancelled);
+  vtkNew<CancelAfter> cancel;
+  cancel->Limit = static_cast<int>(renders[1]) / 2; // renders -> evaluations (two per)
+  cancelled->AddObserver(vtkCommand::ProgressEvent, cancel);
+  cancelled->Optimize();
+  EXPECT_NE(std::string(cancelled->GetStopReason()).find("cancelled"), std::string::npos)
+    << cancelled->GetStopReason();
+  EXPECT_EQ(cancelled->GetNumberOfIterations(), 1);
+  EXPECT_EQ(cancelled->GetNumberOfEvaluations(), cancel->Limit);
+  const Nodes after = NodesOf(scene.CT);
+  for (int i = 0; i < cancelled->GetNumberOfVariables(); ++i)
+  {
+    EXPECT_EQ(after[i][1], cancelled->GetBestOpacity(i)) << "point " << i;
+  }
+  EXPECT_NE(after, start);
+}
