@@ -25,6 +25,23 @@ if (TARGET DualVisibility::IO)
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
 dualvis_add_gpu_benchmark(BenchmarkLevelOfDetail)
+# RT structure contours onto a grid: scanlines against the point test (issue 11).
+add_executable(BenchmarkContourRasterizer BenchmarkContourRasterizer.cxx)
+target_link_libraries(BenchmarkContourRasterizer PRIVATE DualVisibility::Core)
+target_compile_options(BenchmarkContourRasterizer PRIVATE ${DUALVISIBILITY_WARNINGS})
+
+# Uptake statistics on the real STS_001 PET (a synthetic one where it is absent).
+add_executable(BenchmarkUptakeStatistics BenchmarkUptakeStatistics.cxx)
+target_link_libraries(BenchmarkUptakeStatistics PRIVATE
+  DualVisibility::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_options(BenchmarkUptakeStatistics PRIVATE ${DUALVISIBILITY_WARNINGS})
+if (TARGET DualVisibility::IO)
+  target_link_libraries(BenchmarkUptakeStatistics PRIVATE
+    DualVisibility::IO DualVisibility::Preprocessing)
+  target_compile_definitions(BenchmarkUptakeStatistics PRIVATE DUALVISIBILITY_HAVE_IO
+    "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
+endif ()
+
 # Visibility-driven transfer-function optimisation (issue 12): phantom and STS_001.
 dualvis_add_gpu_benchmark(BenchmarkTransferFunctionOptimizer)
 target_link_libraries(BenchmarkTransferFunctionOptimizer PRIVATE VTK::IOImage VTK::IOCore)

@@ -21,6 +21,7 @@ from paraview import simple
 from .DualVisibilityFilters import vtkPETCTTransferFunctionPresets
 from .DualVisibilityRepresentation import (  # noqa: F401 (makes its classes known to Python)
     vtkDualVisibilityVolumeRepresentation, vtkVisibilityHistogramSource)
+from ._uptake import uptake_rows, uptake_statistics  # noqa: F401 (SUVmax, MTV ...: _uptake.py)
 
 REPRESENTATION = "Dual Visibility Volume"
 
@@ -494,5 +495,7 @@ def _plot_sweep(rows, settings, pet_range, path):
     figure.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(figure)
 
+
+from ._labels import label_histograms, label_names, set_label_map, show_label_charts  # noqa: E402,F401,E501 (issue 11)
 # Visibility-driven transfer-function optimisation (issue 12): pv.optimize_transfer_functions.
 from ._optimize import optimize_transfer_functions, plot_history  # noqa: E402,F401
