@@ -43,7 +43,7 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
                           test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
                           test_roi_outline test_histogram_settings test_uptake_statistics
-                          test_label_map)
+                          test_label_map test_optimize)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")
@@ -64,7 +64,8 @@ add_executable(DualVisibilityRenderingTests
   Cxx/TestEmptySpaceSkipping.cxx
   Cxx/TestEmptySpaceSkippingRealData.cxx
   Cxx/TestLabelMapHistograms.cxx
-  Cxx/TestLevelOfDetail.cxx)
+  Cxx/TestLevelOfDetail.cxx
+  Cxx/TestTransferFunctionOptimizer.cxx)
 target_link_libraries(DualVisibilityRenderingTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters DualVisibility::Rendering DualVisibility::IO
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::RenderingCore

@@ -17,6 +17,7 @@ set(sources
   dualvis/ImageGrid.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
+  dualvis/TransferFunctionOptimizer.cxx
   dualvis/UptakeStatistics.cxx
   dualvis/VisibilityRayCaster.cxx)
 
@@ -31,6 +32,7 @@ set(headers
   dualvis/SeriesGeometry.h
   dualvis/StructureContours.h
   dualvis/SUV.h
+  dualvis/TransferFunctionOptimizer.h
   dualvis/TransferFunctionTable.h
   dualvis/TrilinearSampler.h
   dualvis/UptakeStatistics.h

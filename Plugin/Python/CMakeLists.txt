@@ -2,6 +2,7 @@
 set(package_dir "${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}/dualvisibility")
 set(python_files
   __init__.py
+  _optimize.py
   _uptake.py
   pv.py
   _labels.py)

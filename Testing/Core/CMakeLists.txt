@@ -10,6 +10,7 @@ add_executable(DualVisibilityCoreTests
   TestLabelMap.cxx
   TestSeriesGeometry.cxx
   TestSUV.cxx
+  TestTransferFunctionOptimizer.cxx
   TestTrilinearSampler.cxx
   TestUptakeStatistics.cxx
   TestVisibilityMath.cxx

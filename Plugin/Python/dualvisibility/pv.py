@@ -497,3 +497,5 @@ def _plot_sweep(rows, settings, pet_range, path):
 
 
 from ._labels import label_histograms, label_names, set_label_map, show_label_charts  # noqa: E402,F401,E501 (issue 11)
+# Visibility-driven transfer-function optimisation (issue 12): pv.optimize_transfer_functions.
+from ._optimize import optimize_transfer_functions, plot_history  # noqa: E402,F401
