@@ -134,6 +134,14 @@ for modality in ("CT", "PET"):
             fixed(plain[modality + " visibility"]),
             "%s: the whole view differs from the unrestricted histogram" % modality)
 
+# The per-structure chart plots each structure's PET fraction from the live source.
+chart = pv.show_label_charts(display)
+shown = list(simple.GetDisplayProperties(pv.histogram_source(display, view), chart).SeriesVisibility)
+t.check(shown == ["PET visibility fraction [label 1]", "PET visibility fraction [label 4]",
+                  "PET visibility fraction [label 9]"], "chart series: %s" % shown)
+simple.Delete(chart)
+del chart
+
 # A close-up of the thigh: the brain (label 9) is outside the view, counts 0, and says so.
 camera = view.GetActiveCamera()
 camera.SetFocalPoint(-100, -25, 160)
