@@ -25,3 +25,5 @@ if (TARGET DualVisibility::IO)
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
 dualvis_add_gpu_benchmark(BenchmarkLevelOfDetail)
+# What a label map costs (issue 11).
+dualvis_add_gpu_benchmark(BenchmarkLabelMap)
