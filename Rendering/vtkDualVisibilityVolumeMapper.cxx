@@ -1003,6 +1003,13 @@ void vtkDualVisibilityVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ROIBounds: " << roi[0] << " " << roi[1] << " " << roi[2] << " " << roi[3] << " "
      << roi[4] << " " << roi[5] << "\n";
   os << indent << "ROIMatrix: " << this->ROIMatrix << "\n";
+  os << indent << "LabelMap: " << this->Internal->LabelMap.GetPointer() << "\n";
+  os << indent << "CountedLabels:";
+  for (long long label : this->Settings.GetCountedLabels())
+  {
+    os << " " << label;
+  }
+  os << (this->Settings.GetCountedLabels().empty() ? " all\n" : "\n");
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "LastRender: " << dualvis::DescribeLevelOfDetail(this->Internal->Frame) << "\n";
   os << indent << "HistogramsValid: " << (this->HistogramsValid ? "yes" : "no") << "\n";
