@@ -4,6 +4,7 @@
 // whole-view slots, against values worked out by hand. The ray of TestVisibilityRayCaster:
 // down the z axis at (1, 1) through 3 x 3 x 11 points (spacing 1, z 0 to 10), sampling
 // z = 9, 8, ..., 0; CT opacity 0.2 before PET 0.1, so position k sees 0.72^k in front.
+#include "dualvis/HistogramSettings.h"
 #include "dualvis/LabelMap.h"
 #include "dualvis/VisibilityRayCaster.h"
 
@@ -166,4 +167,20 @@ TEST(LabelMap, WholeViewSlotIgnoresTheCuboidAndTheLabels)
   EXPECT_EQ(h[1].GetTotal(), 0.0); // label 7 lies below the box
   ExpectSameBins(h[2], without[0]);
   ExpectSameBins(h[5], without[1]);
+}
+
+TEST(LabelMap, CountedLabelsAreASortedSetAndNoneCountsAll)
+{
+  HistogramSettings settings;
+  EXPECT_TRUE(settings.CountsLabel(0));
+  EXPECT_TRUE(settings.CountsLabel(12345)); // none set: every label counts
+  EXPECT_TRUE(settings.SetCountedLabels({ 4, 1, 4 }));
+  EXPECT_EQ(settings.GetCountedLabels(), (std::vector<long long>{ 1, 4 }));
+  EXPECT_FALSE(settings.SetCountedLabels({ 1, 4 })); // unchanged
+  EXPECT_TRUE(settings.CountsLabel(4));
+  EXPECT_FALSE(settings.CountsLabel(0));
+  EXPECT_FALSE(settings.SetCountedLabels({ 2, -1 })); // refused, kept
+  EXPECT_EQ(settings.GetCountedLabels(), (std::vector<long long>{ 1, 4 }));
+  EXPECT_TRUE(settings.SetCountedLabels({}));
+  EXPECT_TRUE(settings.CountsLabel(7));
 }
