@@ -50,3 +50,6 @@ if (TARGET DualVisibility::IO)
   target_compile_definitions(BenchmarkTransferFunctionOptimizer PRIVATE DUALVISIBILITY_HAVE_IO
     "DUALVISIBILITY_DATA_DIR=\"${DUALVISIBILITY_DATA_DIR}\"")
 endif ()
+
+# What a label map costs (issue 11).
+dualvis_add_gpu_benchmark(BenchmarkLabelMap)
