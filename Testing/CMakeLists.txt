@@ -35,13 +35,14 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   set(pv_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
     "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>"
-    "DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+    "DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    "DUALVISIBILITY_DATA_DIR=${DUALVISIBILITY_DATA_DIR}")
   foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python
                           test_representation test_state test_client_server test_gui
                           test_sweep test_no_pet test_stale_tables test_render_publishing
                           test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
-                          test_roi_outline test_histogram_settings)
+                          test_roi_outline test_histogram_settings test_colorby_keeps_preset)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

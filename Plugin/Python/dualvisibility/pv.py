@@ -120,8 +120,45 @@ def _preset_points(apply):
     return rgb, opacity, prop.GetScalarOpacityUnitDistance()
 
 
-def apply_preset(lut, pwf, modality):
-    """Gives ParaView's colour map and opacity function proxies the CT or PET preset."""
+def _anchored(points, stride, low, high):
+    """A piecewise-linear function of nodes (x, values...) every `stride` numbers, as the same
+    function over [low, high] with its first node at `low` and its last at `high`: nodes
+    outside are dropped and the function's value (VTK clamps beyond its ends) is kept at both
+    ends. Within [low, high] it is unchanged."""
+    nodes = [points[i:i + stride] for i in range(0, len(points), stride)]
+
+    def value(x):
+        if x <= nodes[0][0]:
+            return list(nodes[0][1:])
+        for a, b in zip(nodes, nodes[1:]):
+            if x <= b[0]:
+                t = (x - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 1.0
+                return [u + t * (v - u) for u, v in zip(a[1:], b[1:])]
+        return list(nodes[-1][1:])
+
+    inside = [n for n in nodes if low < n[0] < high]
+    anchored = [[low] + value(low)] + inside + [[high] + value(high)]
+    return [v for node in anchored for v in node]
+
+
+def _keep_in_data_range(lut, pwf, data_range):
+    """Puts the first and last nodes of the colour map and of the opacity function on the data
+    range, keeping both functions where the data lies (the presets interpolate linearly: RGB
+    colour space, opacity midpoints 0.5, sharpness 0). ParaView's ColorBy() and "Rescale to
+    Data Range" then rescale from the data range to the data range, which changes nothing:
+    they force a rescale whatever AutomaticRescaleRangeMode says (ParaView 5.11), and a
+    threshold at SUV 2 would otherwise move with the data's maximum (to 5.3 on STS_001)."""
+    low, high = data_range
+    if not low < high:
+        return
+    lut.RGBPoints = _anchored(list(lut.RGBPoints), 4, low, high)
+    pwf.Points = _anchored(list(pwf.Points), 4, low, high)
+
+
+def apply_preset(lut, pwf, modality, data_range=None):
+    """Gives ParaView's colour map and opacity function proxies the CT or PET preset (in data
+    units: HU, SUV). With `data_range` (the array's (min, max)), both functions are anchored to
+    it, so that a rescale to the data range (ColorBy does one) leaves them as they are."""
     apply = (vtkPETCTTransferFunctionPresets.ApplyCT if modality == "CT"
              else vtkPETCTTransferFunctionPresets.ApplyPET)
     rgb, opacity, unit = _preset_points(apply)
@@ -129,7 +166,15 @@ def apply_preset(lut, pwf, modality):
     lut.RGBPoints = rgb
     lut.ColorSpace = "RGB"
     pwf.Points = opacity
+    if data_range is not None:
+        _keep_in_data_range(lut, pwf, data_range)
     return unit
+
+
+def _data_range(port, array):
+    """The (min, max) of a point array of a source's output, as ParaView's rescale reads it."""
+    info = port.GetDataInformation().GetPointDataInformation().GetArrayInformation(array)
+    return info.GetComponentRange(0) if info is not None else None
 
 
 def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True,
@@ -156,7 +201,8 @@ def show_pair(ct, pet, view=None, ct_array=None, pet_array=None, presets=True,
     ct_lut = simple.GetColorTransferFunction(ct_array)
     ct_pwf = simple.GetOpacityTransferFunction(ct_array)
     if presets:
-        display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT")
+        display.ScalarOpacityUnitDistance = apply_preset(ct_lut, ct_pwf, "CT",
+                                                       _data_range(ct_port, ct_array))
     if colour_bars:
         _show_colour_bar(ct_lut, view, "CT", _units(ct_array, "HU"))
     if pet_port is not None:
@@ -201,7 +247,8 @@ def set_pet(display, pet, pet_array=None, presets=True, view=None, colour_bar=Fa
     display.PETLookupTable = pet_lut
     display.PETScalarOpacityFunction = pet_pwf
     if presets:
-        display.PETScalarOpacityUnitDistance = apply_preset(pet_lut, pet_pwf, "PET")
+        display.PETScalarOpacityUnitDistance = apply_preset(pet_lut, pet_pwf, "PET",
+                                                           _data_range(pet, pet_array))
     view = view or view_of(display)
     if colour_bar and view is not None:
         _show_colour_bar(pet_lut, view, "PET", _units(pet_array, "SUV"))
