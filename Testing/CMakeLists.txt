@@ -42,7 +42,8 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
                           test_sweep test_no_pet test_stale_tables test_render_publishing
                           test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
-                          test_roi_outline test_histogram_settings test_colorby_keeps_preset)
+                          test_roi_outline test_histogram_settings test_colorby_keeps_preset
+                          test_roi_outside_view)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

@@ -6,6 +6,7 @@
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
+#include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCommand.h>
 #include <vtkDataObject.h>
@@ -58,6 +59,44 @@ bool IsZeroSizeBox(const double bounds[6], const double scale[3])
   for (int axis = 0; axis < 3; ++axis)
   {
     if ((bounds[2 * axis + 1] - bounds[2 * axis]) * scale[axis] == 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether the box @a bounds placed by @a boxToWorld lies wholly outside the camera's view
+// frustum: all eight corners behind one of its six planes (normals point inward). A box that
+// only grazes a frustum corner may pass as "in view"; one reported outside is outside.
+bool IsBoxOutsideFrustum(
+  const double bounds[6], vtkMatrix4x4* boxToWorld, vtkCamera* camera, double aspect)
+{
+  double planes[24];
+  camera->GetFrustumPlanes(aspect, planes);
+  double corners[8][3];
+  for (int i = 0; i < 8; ++i)
+  {
+    const double corner[4] = { bounds[i & 1], bounds[2 + ((i >> 1) & 1)],
+      bounds[4 + ((i >> 2) & 1)], 1.0 };
+    double world[4];
+    boxToWorld->MultiplyPoint(corner, world);
+    for (int a = 0; a < 3; ++a)
+    {
+      corners[i][a] = world[3] != 0.0 ? world[a] / world[3] : world[a];
+    }
+  }
+  for (int p = 0; p < 6; ++p)
+  {
+    const double* plane = planes + 4 * p;
+    bool allOutside = true;
+    for (int i = 0; i < 8 && allOutside; ++i)
+    {
+      allOutside =
+        plane[0] * corners[i][0] + plane[1] * corners[i][1] + plane[2] * corners[i][2] + plane[3] <
+        0.0;
+    }
+    if (allOutside)
     {
       return true;
     }
@@ -454,6 +493,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     const double empty[6] = { 1.0, 0.0, 1.0, 0.0, 1.0, 0.0 };
     this->Mapper->SetROIBounds(empty);
     this->Mapper->SetROIMatrix(nullptr);
+    this->ROIBoxToWorld->Identity();
     this->ROIOutlineActor->SetVisibility(false);
   }
   else
@@ -468,6 +508,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     vtkNew<vtkMatrix4x4> matrix;
     matrix->DeepCopy(boxToWorld->GetMatrix());
     this->Mapper->SetROIMatrix(matrix);
+    this->ROIBoxToWorld->DeepCopy(matrix);
     // The outline is the same box: the CT's bounds placed by the same matrix.
     this->ROIOutline->SetBounds(this->DataBounds);
     this->ROIOutlineActor->SetUserMatrix(matrix);
@@ -521,22 +562,56 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
     return;
   }
   vtkTable* table = this->Mapper->GetHistogramTable();
-  if (this->PETIgnoredReason.empty())
+  const std::string outside = this->ROIOutsideViewNote();
+  if (this->PETIgnoredReason.empty() && outside.empty())
   {
     this->Publish(table, this->RenderView);
     return;
   }
-  // The note goes on a copy's own field data, not on the mapper's table.
+  // Notes go on a copy's own field data, not on the mapper's table.
   vtkNew<vtkTable> noted;
   noted->ShallowCopy(table);
   vtkNew<vtkFieldData> fields;
   fields->ShallowCopy(table->GetFieldData());
-  vtkNew<vtkStringArray> note;
-  note->SetName("PETIgnoredReason");
-  note->InsertNextValue(this->PETIgnoredReason);
-  fields->AddArray(note);
+  auto addNote = [&fields](const char* name, const std::string& text)
+  {
+    vtkNew<vtkStringArray> note;
+    note->SetName(name);
+    note->InsertNextValue(text);
+    fields->AddArray(note);
+  };
+  if (!this->PETIgnoredReason.empty())
+  {
+    addNote("PETIgnoredReason", this->PETIgnoredReason);
+  }
+  if (!outside.empty())
+  {
+    addNote("ROIOutsideView", outside);
+  }
   noted->SetFieldData(fields);
   this->Publish(noted, this->RenderView);
+}
+
+std::string vtkDualVisibilityVolumeRepresentation::ROIOutsideViewNote()
+{
+  vtkRenderer* renderer = this->ObservedRenderer;
+  const bool outside = this->UseROI && renderer && renderer->GetActiveCamera() &&
+    !IsZeroSizeBox(this->DataBounds, this->ROIScale) &&
+    IsBoxOutsideFrustum(this->DataBounds, this->ROIBoxToWorld, renderer->GetActiveCamera(),
+      renderer->GetTiledAspectRatio());
+  if (outside != this->ROIWasOutsideView)
+  {
+    // Once per change, not per render: the table's note says it every time.
+    this->ROIWasOutsideView = outside;
+    if (outside)
+    {
+      vtkWarningMacro("The ROI box lies outside the view (behind the camera or off screen): "
+                      "nothing in it can be seen, so the histograms count 0 there.");
+    }
+  }
+  return outside ? "the ROI box lies outside the view (behind the camera or off screen): "
+                   "nothing in it is seen, so its histograms are 0"
+                 : std::string();
 }
 
 void vtkDualVisibilityVolumeRepresentation::Publish(vtkTable* table, vtkObject* view)
@@ -628,5 +703,6 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
   {
     os << indent << "UseClipPlane" << i + 1 << ": " << this->UseClipPlanes[i] << "\n";
   }
+  os << indent << "ROIWasOutsideView: " << this->ROIWasOutsideView << "\n";
   os << indent << "Mapper: " << this->Mapper << "\n";
 }

@@ -31,6 +31,10 @@
  * - two clip planes (drawing and counting): UseClipPlane1/2, ClipPlane1/2Origin, ...Normal;
  *   the kept side is where the normal points.
  *
+ * An ROI box that lies wholly outside the camera's view frustum (behind the camera, off
+ * screen) counts 0, rightly: the table's field data "ROIOutsideView" then says so, and a
+ * warning is given when the box leaves the view.
+ *
  * With several MPI ranks each rank would see only its piece of the rays: the histograms are
  * then not computed and the table says why.
  *
@@ -40,6 +44,7 @@
 #define vtkDualVisibilityVolumeRepresentation_h
 
 #include "DualVisibilityRepresentationModule.h"
+#include "vtkMatrix4x4.h" // for vtkNew
 #include "vtkNew.h"
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
@@ -51,6 +56,7 @@ class vtkActor;
 class vtkColorTransferFunction;
 class vtkDualVisibilityVolumeMapper;
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkMultiVolume;
 class vtkOutlineSource;
 class vtkPiecewiseFunction;
@@ -158,6 +164,9 @@ protected:
   void Publish(vtkTable* table, vtkObject* view);
   void PublishInvalid(const char* reason, vtkObject* view);
   void ObserveRenderer(vtkRenderer* renderer);
+  /// The "ROIOutsideView" note of the table: empty unless the ROI is used and its box lies
+  /// wholly outside the camera's view frustum (a warning the first time it does).
+  std::string ROIOutsideViewNote();
   ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
@@ -198,6 +207,8 @@ protected:
   double ROIRotation[3] = { 0, 0, 0 };
   double ROIScale[3] = { 1, 1, 1 };
   bool ShowROIOutline = false;
+  vtkNew<vtkMatrix4x4> ROIBoxToWorld; // the ROI box's placement, as the mapper got it
+  bool ROIWasOutsideView = false;
 
 private:
   vtkDualVisibilityVolumeRepresentation(const vtkDualVisibilityVolumeRepresentation&) = delete;
