@@ -30,11 +30,13 @@
 #include <vtkTable.h>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTimer>
@@ -52,6 +54,28 @@ constexpr const char* OpacityProperty[2] = { "ScalarOpacityFunction", "PETScalar
 constexpr const char* ColorProperty[2] = { "LookupTable", "PETLookupTable" };
 constexpr const char* DefaultName[2] = { "CT", "PET" };
 constexpr const char* Units[2] = { "HU", "SUV" };
+constexpr const char* RangeProperty[2] = { "CTHistogramRange", "PETHistogramRange" };
+constexpr const char* NameProperty[2] = { "CTName", "PETName" };
+constexpr const char* WholeView = " (whole view)"; // suffix of the whole-view columns
+
+QString FieldString(vtkTable* table, const char* name)
+{
+  vtkAbstractArray* array = table ? table->GetFieldData()->GetAbstractArray(name) : nullptr;
+  return array && array->GetNumberOfValues() > 0
+    ? QString::fromStdString(array->GetVariantValue(0).ToString())
+    : QString();
+}
+
+double Sum(vtkDataArray* array, vtkDataArray* values = nullptr, double low = 0, double high = 0)
+{
+  double sum = 0.0;
+  for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+  {
+    const double x = values ? values->GetComponent(r, 0) : 0.0;
+    sum += (!values || (low <= x && x <= high)) ? array->GetComponent(r, 0) : 0.0;
+  }
+  return sum;
+}
 
 bool IsDualDisplay(vtkSMProxy* proxy)
 {
@@ -116,6 +140,33 @@ void pqDualVisibilityPanel::constructor()
   layout->addWidget(this->LogScale);
   QObject::connect(this->LogScale, &QCheckBox::toggled, this, &pqDualVisibilityPanel::updateBars);
 
+  auto* showRow = new QHBoxLayout();
+  showRow->addWidget(new QLabel(tr("Show"), body));
+  this->Show = new QComboBox(body);
+  this->Show->setObjectName("Show");
+  this->Show->addItem(tr("Absolute visibility"));
+  this->Show->addItem(tr("Share of the total"));
+  this->Show->setToolTip(tr("Bars and readouts in absolute visibility (sum over rays) or as "
+                            "shares of the modality's total (the bars' shape is the same: the "
+                            "editor scales them to the highest)"));
+  showRow->addWidget(this->Show, 1);
+  this->Busy = new QLabel(body);
+  this->Busy->setObjectName("Busy");
+  showRow->addWidget(this->Busy);
+  layout->addLayout(showRow);
+  QObject::connect(this->Show, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    [this]()
+    {
+      this->updateBars();
+      this->updateReadouts();
+    });
+  this->Warning = new QLabel(body);
+  this->Warning->setObjectName("Warning");
+  this->Warning->setWordWrap(true);
+  this->Warning->setStyleSheet("QLabel { color: #b35900; font-weight: bold; }");
+  this->Warning->hide();
+  layout->addWidget(this->Warning);
+
   for (int m = 0; m < 2; ++m)
   {
     Editor& e = this->Editors[m];
@@ -176,6 +227,42 @@ void pqDualVisibilityPanel::constructor()
   form->addRow(tr("Number of bins"), this->Bins);
   QObject::connect(this->Bins, QOverload<int>::of(&QSpinBox::valueChanged), this,
     &pqDualVisibilityPanel::setNumberOfBins);
+  for (int m = 0; m < 2; ++m)
+  {
+    Editor& e = this->Editors[m];
+    auto* row = new QHBoxLayout();
+    e.DataRange = new QCheckBox(tr("data range"), settings);
+    e.DataRange->setObjectName(QString("%1DataRange").arg(DefaultName[m]));
+    e.DataRange->setToolTip(
+      tr("Bins over the modality's finite data range (%1 0 0)").arg(RangeProperty[m]));
+    row->addWidget(e.DataRange);
+    e.RangeMin = new QDoubleSpinBox(settings);
+    e.RangeMax = new QDoubleSpinBox(settings);
+    e.RangeMin->setObjectName(QString("%1HistogramMin").arg(DefaultName[m]));
+    e.RangeMax->setObjectName(QString("%1HistogramMax").arg(DefaultName[m]));
+    for (QDoubleSpinBox* box : { e.RangeMin, e.RangeMax })
+    {
+      box->setRange(-1e6, 1e6);
+      box->setDecimals(2);
+      box->setKeyboardTracking(false);
+      box->setSuffix(QString(" ") + Units[m]);
+      box->setToolTip(
+        tr("The display's %1: values outside fall into the edge bins").arg(RangeProperty[m]));
+      row->addWidget(box, 1);
+      QObject::connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+        [this, m]() { this->setHistogramRange(m); });
+    }
+    QObject::connect(
+      e.DataRange, &QCheckBox::toggled, this, [this, m]() { this->setHistogramRange(m); });
+    form->addRow(tr("%1 histogram range").arg(DefaultName[m]), row);
+    e.NameEdit = new QLineEdit(settings);
+    e.NameEdit->setObjectName(QString("%1Name").arg(DefaultName[m]));
+    e.NameEdit->setToolTip(
+      tr("The display's %1: the modality's name in the table's columns").arg(NameProperty[m]));
+    form->addRow(tr("%1 name").arg(DefaultName[m]), e.NameEdit);
+    QObject::connect(
+      e.NameEdit, &QLineEdit::editingFinished, this, [this, m]() { this->setModalityName(m); });
+  }
   layout->addWidget(settings);
 
   auto* scroll = new QScrollArea(this);
@@ -313,6 +400,7 @@ void pqDualVisibilityPanel::refresh()
     this->Status->setText(
       tr("Select a display shown as <b>Dual Visibility Volume</b> (a CT with its PET)."));
     this->Bins->setEnabled(false);
+    this->refreshSettings(nullptr);
     this->updateReadouts();
     return;
   }
@@ -348,6 +436,8 @@ void pqDualVisibilityPanel::refresh()
       this->Bins->setValue(vtkSMPropertyHelper(proxy, "NumberOfBins").GetAsInt());
     }
   }
+
+  this->refreshSettings(proxy);
 
   // The private histogram source: the display's CT in the display's view.
   pqView* view = repr->getView();
@@ -401,6 +491,8 @@ void pqDualVisibilityPanel::setView(pqView* view)
   this->View = view;
   if (view)
   {
+    QObject::connect(view, &pqView::beginRender, this, &pqDualVisibilityPanel::renderBegan);
+    QObject::connect(view, &pqView::endRender, this, &pqDualVisibilityPanel::renderEnded);
     QObject::connect(
       view, &pqView::endRender, this, &pqDualVisibilityPanel::scheduleHistogramUpdate);
   }
@@ -467,6 +559,9 @@ void pqDualVisibilityPanel::updateHistograms()
     e.TotalVisibility = total;
     e.Group->setTitle(QString("%1 (%2)").arg(e.Name, Units[m]));
   }
+  const QString outside = FieldString(this->Table, "ROIOutsideView");
+  this->Warning->setText(outside.isEmpty() ? QString() : tr("Warning: %1.").arg(outside));
+  this->Warning->setVisible(!outside.isEmpty());
   this->updateBars();
   this->updateReadouts();
 }
@@ -475,10 +570,11 @@ void pqDualVisibilityPanel::updateHistograms()
 void pqDualVisibilityPanel::updateBars()
 {
   const bool log = this->LogScale->isChecked();
+  const QString shown = this->showsFractions() ? " visibility fraction" : " visibility";
   for (Editor& e : this->Editors)
   {
     vtkDataArray* values = Column(this->Table, e.Name + " value");
-    vtkDataArray* visibility = Column(this->Table, e.Name + " visibility");
+    vtkDataArray* visibility = Column(this->Table, e.Name + shown);
     e.Bars = nullptr;
     if (e.OpacityProxy && values && visibility && values->GetNumberOfTuples() > 0)
     {
@@ -486,7 +582,7 @@ void pqDualVisibilityPanel::updateBars()
       // (scaled to the highest bar).
       vtkNew<vtkDoubleArray> x, y;
       x->SetName((e.Name + " value").toUtf8().data());
-      y->SetName((e.Name + " visibility").toUtf8().data());
+      y->SetName((e.Name + shown).toUtf8().data());
       double highest = 0.0;
       for (vtkIdType r = 0; r < values->GetNumberOfTuples(); ++r)
       {
@@ -526,12 +622,26 @@ void pqDualVisibilityPanel::updateReadouts()
       ? QString::fromStdString(why->GetVariantValue(0).ToString())
       : tr("no histograms yet");
   }
+  const bool fractions = this->showsFractions();
+  const double both = this->Editors[CT].TotalVisibility + this->Editors[PET].TotalVisibility;
   for (Editor& e : this->Editors)
   {
-    e.Total->setText(!e.OpacityProxy ? QString()
-        : valid
-        ? tr("Total visibility: %1").arg(Number(e.TotalVisibility))
-        : tr("Histograms invalid: %1").arg(reason.isEmpty() ? tr("not rendered yet") : reason));
+    QString text;
+    if (e.OpacityProxy && !valid)
+    {
+      text = tr("Histograms invalid: %1").arg(reason.isEmpty() ? tr("not rendered yet") : reason);
+    }
+    else if (e.OpacityProxy && fractions)
+    {
+      text = tr("Total visibility: %1 % of both modalities' total (visibility %2)")
+               .arg(QString::number(both > 0 ? 100.0 * e.TotalVisibility / both : 0.0, 'f', 2),
+                 Number(e.TotalVisibility));
+    }
+    else if (e.OpacityProxy)
+    {
+      text = tr("Total visibility: %1").arg(Number(e.TotalVisibility));
+    }
+    e.Total->setText(text);
   }
 
   const Editor& pet = this->Editors[PET];
@@ -539,6 +649,7 @@ void pqDualVisibilityPanel::updateReadouts()
   const double high = this->RangeHigh->value();
   this->RangeVisibility = 0.0;
   this->RangeShare = 0.0;
+  this->WholeViewRangeVisibility = -1.0;
   vtkDataArray* values = Column(this->Table, pet.Name + " value");
   vtkDataArray* visibility = Column(this->Table, pet.Name + " visibility");
   if (!pet.OpacityProxy || !values || !visibility)
@@ -546,19 +657,178 @@ void pqDualVisibilityPanel::updateReadouts()
     this->RangeReadout->setText(QString());
     return;
   }
-  for (vtkIdType r = 0; r < values->GetNumberOfTuples(); ++r)
+  this->RangeVisibility = Sum(visibility, values, low, high);
+  this->RangeShare = pet.TotalVisibility > 0.0 ? this->RangeVisibility / pet.TotalVisibility : 0.0;
+  // "a b, c %" or "c %, b": the absolute figure always beside the share (a 100 % share of
+  // almost nothing misleads), the chosen one first.
+  auto figures = [fractions](double absolute, double share, const QString& of)
   {
-    const double x = values->GetComponent(r, 0);
-    if (low <= x && x <= high)
+    const QString percent = QString::number(100.0 * share, 'f', 2);
+    return fractions ? tr("%1 % of %2 (visibility %3)").arg(percent, of, Number(absolute))
+                     : tr("visibility %1, %2 % of %3").arg(Number(absolute), percent, of);
+  };
+  QString text =
+    tr("%1 %2 to %3 %4: %5")
+      .arg(pet.Name, Number(low), Number(high), Units[PET],
+        figures(this->RangeVisibility, this->RangeShare, tr("the %1 total").arg(pet.Name)));
+  // Whole-view columns (where an ROI restricts counting): the same range in the whole view.
+  if (vtkDataArray* whole = Column(this->Table, pet.Name + " visibility" + WholeView))
+  {
+    const double wholeTotal = Sum(whole);
+    this->WholeViewRangeVisibility = Sum(whole, values, low, high);
+    text += tr("; in the whole view: %1")
+              .arg(figures(this->WholeViewRangeVisibility,
+                wholeTotal > 0 ? this->WholeViewRangeVisibility / wholeTotal : 0.0,
+                tr("its %1 total").arg(pet.Name)));
+  }
+  this->RangeReadout->setText(text);
+}
+
+//-----------------------------------------------------------------------------
+bool pqDualVisibilityPanel::showsFractions() const
+{
+  return this->Show->currentIndex() == 1;
+}
+
+void pqDualVisibilityPanel::setShowsFractions(bool fractions)
+{
+  this->Show->setCurrentIndex(fractions ? 1 : 0);
+}
+
+QString pqDualVisibilityPanel::warning() const
+{
+  return this->Warning->isVisible() || !this->Warning->isHidden() ? this->Warning->text()
+                                                                  : QString();
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::refreshSettings(vtkSMProxy* proxy)
+{
+  for (int m = 0; m < 2; ++m)
+  {
+    Editor& e = this->Editors[m];
+    const bool hasRange = proxy && proxy->GetProperty(RangeProperty[m]);
+    const bool hasName = proxy && proxy->GetProperty(NameProperty[m]);
+    QSignalBlocker b1(e.DataRange), b2(e.RangeMin), b3(e.RangeMax), b4(e.NameEdit);
+    e.DataRange->setEnabled(hasRange);
+    if (hasRange)
     {
-      this->RangeVisibility += visibility->GetComponent(r, 0);
+      const std::vector<double> range =
+        vtkSMPropertyHelper(proxy, RangeProperty[m]).GetArray<double>();
+      const bool data = range.size() < 2 || !(range[0] < range[1]);
+      e.DataRange->setChecked(data);
+      if (!data)
+      {
+        e.RangeMin->setValue(range[0]);
+        e.RangeMax->setValue(range[1]);
+      }
+      e.RangeMin->setEnabled(!data);
+      e.RangeMax->setEnabled(!data);
+    }
+    else
+    {
+      e.RangeMin->setEnabled(false);
+      e.RangeMax->setEnabled(false);
+    }
+    e.NameEdit->setEnabled(hasName);
+    if (hasName && !e.NameEdit->hasFocus())
+    {
+      e.NameEdit->setText(vtkSMPropertyHelper(proxy, NameProperty[m]).GetAsString());
     }
   }
-  this->RangeShare = pet.TotalVisibility > 0.0 ? this->RangeVisibility / pet.TotalVisibility : 0.0;
-  this->RangeReadout->setText(
-    tr("%1 %2 to %3 %4: visibility %5, %6 % of the %1 total")
-      .arg(pet.Name, Number(low), Number(high), Units[PET], Number(this->RangeVisibility),
-        QString::number(100.0 * this->RangeShare, 'f', 2)));
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::setHistogramRange(int modality)
+{
+  Editor& e = this->Editors[modality];
+  vtkSMProxy* proxy = this->Representation ? this->Representation->getProxy() : nullptr;
+  if (!proxy || !proxy->GetProperty(RangeProperty[modality]))
+  {
+    return;
+  }
+  double range[2] = { 0.0, 0.0 }; // the empty range: the data's range
+  if (!e.DataRange->isChecked())
+  {
+    if (!(e.RangeMin->value() < e.RangeMax->value()))
+    {
+      // Unticked without a range yet: start from the bins the table has now.
+      vtkDataArray* values = Column(this->Table, e.Name + " value");
+      if (values && values->GetNumberOfTuples() > 1)
+      {
+        const double half = 0.5 * (values->GetComponent(1, 0) - values->GetComponent(0, 0));
+        QSignalBlocker b1(e.RangeMin), b2(e.RangeMax);
+        e.RangeMin->setValue(values->GetComponent(0, 0) - half);
+        e.RangeMax->setValue(values->GetComponent(values->GetNumberOfTuples() - 1, 0) + half);
+      }
+    }
+    if (!(e.RangeMin->value() < e.RangeMax->value()))
+    {
+      return; // not a range yet; the property keeps its value
+    }
+    range[0] = e.RangeMin->value();
+    range[1] = e.RangeMax->value();
+  }
+  e.RangeMin->setEnabled(!e.DataRange->isChecked());
+  e.RangeMax->setEnabled(!e.DataRange->isChecked());
+  const std::vector<double> now =
+    vtkSMPropertyHelper(proxy, RangeProperty[modality]).GetArray<double>();
+  if (now.size() == 2 && now[0] == range[0] && now[1] == range[1])
+  {
+    return;
+  }
+  BEGIN_UNDO_SET(tr("%1 histogram range").arg(e.Name));
+  vtkSMPropertyHelper(proxy, RangeProperty[modality]).Set(range, 2);
+  proxy->UpdateVTKObjects();
+  END_UNDO_SET();
+  if (this->View)
+  {
+    this->View->render();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::setModalityName(int modality)
+{
+  Editor& e = this->Editors[modality];
+  vtkSMProxy* proxy = this->Representation ? this->Representation->getProxy() : nullptr;
+  const QString name = e.NameEdit->text().trimmed();
+  if (!proxy || !proxy->GetProperty(NameProperty[modality]))
+  {
+    return;
+  }
+  const QString now = vtkSMPropertyHelper(proxy, NameProperty[modality]).GetAsString();
+  if (name.isEmpty())
+  {
+    e.NameEdit->setText(now); // a column needs a name
+    return;
+  }
+  if (name == now)
+  {
+    return;
+  }
+  BEGIN_UNDO_SET(tr("%1 name").arg(now));
+  vtkSMPropertyHelper(proxy, NameProperty[modality]).Set(name.toUtf8().data());
+  proxy->UpdateVTKObjects();
+  END_UNDO_SET();
+  if (this->View)
+  {
+    this->View->render();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::renderBegan()
+{
+  // Painted now: the render blocks the event loop until it ends (seconds on llvmpipe).
+  ++this->RendersBegun;
+  this->Busy->setText(tr("Rendering..."));
+  this->Busy->repaint();
+}
+
+void pqDualVisibilityPanel::renderEnded()
+{
+  this->Busy->clear();
 }
 
 //-----------------------------------------------------------------------------

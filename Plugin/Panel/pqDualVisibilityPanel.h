@@ -17,11 +17,18 @@
  * pipeline browser, not saved in state files). Bars are linear or log10(1 + v) ("Log scale").
  * Readouts: each modality's total visibility and, for a PET value range (two spin boxes, in
  * the PET's units, SUV), the visibility of the bins whose centre lies in it: absolute and as
- * a share of the PET total, as `dualvisibility.pv.visible_fraction` counts it. The number of
- * bins is the representation's NumberOfBins property.
+ * a share of the PET total, as `dualvisibility.pv.visible_fraction` counts it; where the
+ * table has whole-view columns ("PET visibility (whole view)", when an ROI restricts
+ * counting), the same for the whole view. "Show" switches bars and readouts between absolute
+ * visibility and shares of the total. A warning says when the table notes that the ROI box
+ * lies outside the view (it then counts 0), and "Rendering..." shows while the view renders.
  *
- * It does not: edit colours (the Color Map Editor does), draw the data histogram, or offer
- * histogram ranges and modality names (the representation has no such properties yet).
+ * Histogram settings, each a display property edited in an undo set: NumberOfBins, the
+ * CT's and the PET's histogram range (CTHistogramRange, PETHistogramRange; "data range" is the
+ * empty range 0 0) and the modality names (CTName, PETName).
+ *
+ * It does not: edit colours (the Color Map Editor does), draw the data histogram, or set the
+ * editor's x axis (ParaView's widget spans the transfer function's range).
  *
  * @sa pqTransferFunctionWidget vtkVisibilityHistogramSource
  */
@@ -36,7 +43,9 @@
 #include <array>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
+class QLineEdit;
 class QGroupBox;
 class QLabel;
 class QSpinBox;
@@ -87,6 +96,16 @@ public:
   void setPETRange(double low, double high);
   /// How many times the histograms were fetched (after renders).
   int histogramUpdates() const { return this->Updates; }
+  /// Bars and readouts as shares of the total (true) or absolute visibility (false).
+  bool showsFractions() const;
+  void setShowsFractions(bool fractions);
+  /// The warning shown (the table's ROIOutsideView note), empty where none.
+  QString warning() const;
+  /// PET visibility in the picked range in the whole view (-1 where the table has no
+  /// whole-view columns).
+  double wholeViewRangeVisibility() const { return this->WholeViewRangeVisibility; }
+  /// How many renders of the view the panel saw begin (it shows "Rendering..." meanwhile).
+  int rendersBegun() const { return this->RendersBegun; }
 
 public Q_SLOTS:
   /// Shows @a repr (or nothing where it is not shown as Dual Visibility Volume).
@@ -102,6 +121,10 @@ private Q_SLOTS:
   void updateBars();
   void updateReadouts();
   void setNumberOfBins();
+  void setHistogramRange(int modality);
+  void setModalityName(int modality);
+  void renderBegan();
+  void renderEnded();
 
 private:
   Q_DISABLE_COPY(pqDualVisibilityPanel)
@@ -109,9 +132,16 @@ private:
   void releaseHistogramSource();
   void setView(pqView* view);
 
+  void refreshSettings(vtkSMProxy* proxy);
+
   struct Editor
   {
     QGroupBox* Group = nullptr;
+    // Histogram settings of this modality (display properties).
+    QCheckBox* DataRange = nullptr;
+    QDoubleSpinBox* RangeMin = nullptr;
+    QDoubleSpinBox* RangeMax = nullptr;
+    QLineEdit* NameEdit = nullptr;
     pqTransferFunctionWidget* Widget = nullptr;
     QLabel* Total = nullptr;
     vtkSmartPointer<vtkSMProxy> OpacityProxy;
@@ -127,6 +157,9 @@ private:
   QDoubleSpinBox* RangeHigh = nullptr;
   QLabel* RangeReadout = nullptr;
   QSpinBox* Bins = nullptr;
+  QComboBox* Show = nullptr;
+  QLabel* Warning = nullptr;
+  QLabel* Busy = nullptr;
 
   QPointer<pqDataRepresentation> Representation;
   QPointer<pqView> View;
@@ -137,7 +170,9 @@ private:
   vtkSmartPointer<vtkTable> Table;
   double RangeVisibility = 0.0;
   double RangeShare = 0.0;
+  double WholeViewRangeVisibility = -1.0;
   int Updates = 0;
+  int RendersBegun = 0;
   bool RefreshPending = false;
   bool UpdatePending = false;
 };

@@ -32,18 +32,23 @@
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMainWindow>
 #include <QMouseEvent>
 #include <QTextStream>
 #include <QThread>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -324,16 +329,6 @@ void pqDualVisibilityPanelTest::run()
       "the readout shows it: " + readout->text());
   }
 
-  // Screenshots: the panel, and the main window with the render view beside it.
-  QCoreApplication::processEvents();
-  QThread::msleep(500);
-  QCoreApplication::processEvents();
-  panel->grab().save(QDir(this->Output).filePath("dual_visibility_panel.png"));
-  if (QWidget* window = panel->window())
-  {
-    window->grab().save(QDir(this->Output).filePath("dual_visibility_gui.png"));
-  }
-
   // Undo takes the edit back (also in the panel's widget), redo brings it again.
   if (undo && undo->canUndo())
   {
@@ -401,8 +396,10 @@ void pqDualVisibilityPanelTest::run()
     }
     send(QEvent::MouseButtonRelease, to, Qt::NoButton);
     const std::vector<double> pointsAfterDrag = Points(petPWF);
-    const double y =
-      pointsAfterDrag.size() == pointsBeforeDrag.size() && pointsAfterDrag[4 * dragged] == 10.0
+    // A vertical drag; the point may land a pixel to the side (one pixel in SUV).
+    const double pixel = (range[1] - range[0]) / (size[0] - 2 * border) * ratio;
+    const double y = pointsAfterDrag.size() == pointsBeforeDrag.size() &&
+        std::abs(pointsAfterDrag[4 * dragged] - 10.0) <= pixel
       ? pointsAfterDrag[4 * dragged + 1]
       : -1.0;
     this->check(y > 0.3 && y < 0.5,
@@ -410,6 +407,193 @@ void pqDualVisibilityPanelTest::run()
         .arg(y)
         .arg(Join(pointsAfterDrag)));
   }
+
+  this->checkBusyIndicator(view);
+  this->checkFractionSwitch(view);
+  this->checkHistogramSettings(view, display);
+  this->checkROIOutsideView(view, display);
+
+  // Screenshots: the panel, and the main window with the render view beside it.
+  this->render(view);
+  QCoreApplication::processEvents();
+  QThread::msleep(500);
+  QCoreApplication::processEvents();
+  panel->grab().save(QDir(this->Output).filePath("dual_visibility_panel.png"));
+  if (QWidget* window = panel->window())
+  {
+    window->grab().save(QDir(this->Output).filePath("dual_visibility_gui.png"));
+  }
+}
+
+//-----------------------------------------------------------------------------
+bool pqDualVisibilityPanelTest::render(pqView* view)
+{
+  const int updates = this->Panel->histogramUpdates();
+  view->forceRender();
+  return this->waitFor([&]() { return this->Panel->histogramUpdates() > updates; }, 30000);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkBusyIndicator(pqView* view)
+{
+  // "Rendering..." is painted when a render begins and cleared when it ends.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* busy = panel->findChild<QLabel*>("Busy");
+  const int begun = panel->rendersBegun();
+  this->render(view);
+  this->check(panel->rendersBegun() > begun && busy && busy->text().isEmpty(),
+    QString("the panel saw the render begin (%1 -> %2) and cleared its busy note after it (%3)")
+      .arg(begun)
+      .arg(panel->rendersBegun())
+      .arg(busy ? busy->text() : QString("no label")));
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkFractionSwitch(pqView* view)
+{
+  // Bars are the table's visibility column, or its fraction column when shares are shown.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* show = panel->findChild<QComboBox*>("Show");
+  auto* readout = panel->findChild<QLabel*>("PETRangeReadout");
+  auto* total = panel->findChild<QLabel*>("PETTotal");
+  if (!this->check(show && readout && total, "the panel has the Show switch and readouts"))
+  {
+    return;
+  }
+  this->render(view);
+  vtkTable* table = panel->histogramTable();
+  auto column = [table](const char* name)
+  {
+    std::vector<double> values;
+    vtkDataArray* array =
+      table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name)) : nullptr;
+    for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+    {
+      values.push_back(array->GetComponent(r, 0));
+    }
+    return values;
+  };
+  show->setCurrentIndex(0);
+  QCoreApplication::processEvents();
+  this->check(!panel->showsFractions() &&
+      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == column("PET visibility"),
+    "absolute: the PET bars are the table's PET visibility");
+  const QString absoluteText = readout->text();
+  show->setCurrentIndex(1);
+  QCoreApplication::processEvents();
+  const std::vector<double> fractions = column("PET visibility fraction");
+  this->check(panel->showsFractions() && !fractions.empty() &&
+      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == fractions,
+    "shares: the PET bars are the table's PET visibility fraction");
+  const double both = panel->totalVisibility(pqDualVisibilityPanel::CT) +
+    panel->totalVisibility(pqDualVisibilityPanel::PET);
+  const QString share =
+    QString::number(100.0 * panel->totalVisibility(pqDualVisibilityPanel::PET) / both, 'f', 2);
+  this->check(readout->text() != absoluteText &&
+      readout->text().contains(QString::number(100.0 * panel->rangeShare(), 'f', 2) + " %") &&
+      total->text().contains(share + " %"),
+    QString("shares: the readouts lead with the shares (%1 | %2)")
+      .arg(readout->text(), total->text()));
+  show->setCurrentIndex(0);
+  QCoreApplication::processEvents();
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkHistogramSettings(pqView* view, vtkSMProxy* display)
+{
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* dataRange = panel->findChild<QCheckBox*>("PETDataRange");
+  auto* low = panel->findChild<QDoubleSpinBox*>("PETHistogramMin");
+  auto* high = panel->findChild<QDoubleSpinBox*>("PETHistogramMax");
+  auto* name = panel->findChild<QLineEdit*>("PETName");
+  pqUndoStack* undo = pqApplicationCore::instance()->getUndoStack();
+  if (!this->check(dataRange && low && high && name && undo, "the panel's histogram settings"))
+  {
+    return;
+  }
+  auto range = [display]()
+  { return vtkSMPropertyHelper(display, "PETHistogramRange").GetArray<double>(); };
+  this->check(dataRange->isChecked() && range() == std::vector<double>{ 0, 0 },
+    "the PET histogram starts on the data range (PETHistogramRange 0 0)");
+
+  // A PET range of 0 to 15 SUV, typed as a user would: untick "data range", set both ends.
+  dataRange->setChecked(false);
+  low->setValue(0.0);
+  high->setValue(15.0);
+  QCoreApplication::processEvents();
+  this->check(range() == std::vector<double>{ 0, 15 },
+    "the spin boxes set PETHistogramRange to 0 15: " + Join(range()));
+  this->render(view);
+  vtkTable* table = panel->histogramTable();
+  auto* values = table ? vtkDataArray::SafeDownCast(table->GetColumnByName("PET value")) : nullptr;
+  const vtkIdType bins = values ? values->GetNumberOfTuples() : 0;
+  const double width = 15.0 / std::max<vtkIdType>(bins, 1);
+  this->check(bins > 1 && std::abs(values->GetComponent(0, 0) - 0.5 * width) < 1e-9 &&
+      std::abs(values->GetComponent(bins - 1, 0) - (15.0 - 0.5 * width)) < 1e-9,
+    QString("the PET bins span 0 to 15 SUV (first centre %1, last %2, %3 bins)")
+      .arg(values ? values->GetComponent(0, 0) : -1)
+      .arg(values ? values->GetComponent(bins - 1, 0) : -1)
+      .arg(bins));
+  this->check(undo->canUndo() && undo->undoLabel().contains("histogram range"),
+    "the range is on the undo stack: " + undo->undoLabel());
+
+  // The name: the table's columns follow, and so do the panel's bars and title.
+  name->setText("FDG");
+  QMetaObject::invokeMethod(name, "editingFinished");
+  QCoreApplication::processEvents();
+  this->check(QString(vtkSMPropertyHelper(display, "PETName").GetAsString()) == "FDG",
+    "the name field set PETName to FDG");
+  this->render(view);
+  table = panel->histogramTable();
+  auto* group = panel->findChild<QGroupBox*>("PETGroup");
+  this->check(table && table->GetColumnByName("FDG visibility") &&
+      panel->barTable(pqDualVisibilityPanel::PET) && group && group->title() == "FDG (SUV)",
+    "the table's columns, the bars and the title follow the name: " +
+      (group ? group->title() : QString()));
+  undo->undo(); // the name
+  QCoreApplication::processEvents();
+  this->check(QString(vtkSMPropertyHelper(display, "PETName").GetAsString()) == "PET" &&
+      name->text() == "PET",
+    "Edit > Undo restored the name PET, in the panel too: " + name->text());
+  undo->undo(); // the range's upper end
+  undo->undo(); // its lower end (or nothing more: 0 was already set)
+  QCoreApplication::processEvents();
+  const std::vector<double> undone = range();
+  this->check(
+    undone.size() == 2 && (undone[1] != 15.0), "Edit > Undo took the range back: " + Join(undone));
+  // Left at 0 to 15 SUV for the screenshot: the tumour's bins beside the bladder's.
+  dataRange->setChecked(false);
+  low->setValue(0.0);
+  high->setValue(15.0);
+  QCoreApplication::processEvents();
+  this->check(range() == std::vector<double>{ 0, 15 }, "0 to 15 again: " + Join(range()));
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkROIOutsideView(pqView* view, vtkSMProxy* display)
+{
+  // The ROI box moved behind the camera (at y = -1500, looking along +y): the panel warns.
+  pqDualVisibilityPanel* panel = this->Panel;
+  const std::vector<double> position =
+    vtkSMPropertyHelper(display, "ROIPosition").GetArray<double>();
+  const std::vector<double> scale = vtkSMPropertyHelper(display, "ROIScale").GetArray<double>();
+  const double behind[3] = { 0, -3000, 0 };
+  const double small[3] = { 0.2, 0.2, 0.2 };
+  vtkSMPropertyHelper(display, "UseROI").Set(1);
+  vtkSMPropertyHelper(display, "ROIPosition").Set(behind, 3);
+  vtkSMPropertyHelper(display, "ROIScale").Set(small, 3);
+  display->UpdateVTKObjects();
+  this->render(view);
+  this->check(panel->warning().contains("outside the view") &&
+      panel->totalVisibility(pqDualVisibilityPanel::PET) == 0.0,
+    "an ROI box behind the camera: the panel warns (" + panel->warning() + ") and counts 0");
+  vtkSMPropertyHelper(display, "UseROI").Set(0);
+  vtkSMPropertyHelper(display, "ROIPosition").Set(position.data(), 3);
+  vtkSMPropertyHelper(display, "ROIScale").Set(scale.data(), 3);
+  display->UpdateVTKObjects();
+  this->render(view);
+  this->check(panel->warning().isEmpty() && panel->totalVisibility(pqDualVisibilityPanel::PET) > 0,
+    "without the ROI: no warning (" + panel->warning() + ")");
 }
 
 //-----------------------------------------------------------------------------

@@ -9,7 +9,9 @@
  * display shown as "Dual Visibility Volume" exists it makes that display active, shows the
  * panel and, through the panel's own widgets: moves a PET opacity control point in the
  * panel's pqTransferFunctionWidget, picks a PET range in the spin boxes, undoes and redoes the
- * edit. It checks the proxies, the histogram bars, the render and the readouts, writes
+ * edit, drags a PET point with the mouse; then the busy note, the absolute / share switch,
+ * the PET histogram range and name (and their undo), and the warning for an ROI box behind
+ * the camera. It checks the proxies, the histogram bars, the render and the readouts, writes
  * `panel_test.log` (one line per check, "ok" or "FAILED") and screenshots of the panel and
  * of the main window into the folder, then quits ParaView with 0 (all passed) or 1.
  */
@@ -24,6 +26,8 @@
 #include <functional>
 
 class pqDualVisibilityPanel;
+class pqView;
+class vtkSMProxy;
 
 class pqDualVisibilityPanelTest : public QObject
 {
@@ -37,6 +41,12 @@ private Q_SLOTS:
 
 private:
   void run();
+  /// Renders the view and waits for the panel's histograms of that render.
+  bool render(pqView* view);
+  void checkBusyIndicator(pqView* view);
+  void checkFractionSwitch(pqView* view);
+  void checkHistogramSettings(pqView* view, vtkSMProxy* display);
+  void checkROIOutsideView(pqView* view, vtkSMProxy* display);
   bool check(bool condition, const QString& what);
   bool waitFor(const std::function<bool()>& condition, int milliseconds);
   void finish();
