@@ -37,6 +37,8 @@ if (PARAVIEW_USE_QT)
   list(APPEND dualvisibility_panel_sources
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.h"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.h"
     # The GUI test (Testing/GUI), run only where DUALVISIBILITY_PANEL_TEST is set.
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.h")

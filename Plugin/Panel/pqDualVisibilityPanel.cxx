@@ -3,6 +3,7 @@
 #include "pqDualVisibilityPanel.h"
 
 #include "pqDualVisibilityPanelTest.h"
+#include "pqDualVisibilityRangeSelector.h"
 
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
@@ -179,7 +180,8 @@ void pqDualVisibilityPanel::constructor()
     e.Widget->setMinimumHeight(140);
     e.Widget->setToolTip(
       tr("Opacity over the visibility histogram: click to add a point, drag to move, "
-         "Delete to remove (the same function as in the Color Map Editor)"));
+         "Delete to remove (the same function as in the Color Map Editor)") +
+      (m == PET ? tr("; Shift + drag picks the SUV range of the readout") : QString()));
     groupLayout->addWidget(e.Widget, 1);
     e.Total = new QLabel(e.Group);
     e.Total->setObjectName(QString("%1Total").arg(DefaultName[m]));
@@ -206,6 +208,10 @@ void pqDualVisibilityPanel::constructor()
       }
       this->RangeLow->setValue(2.0);
       this->RangeHigh->setValue(8.0);
+      // Shift + drag on the PET histogram picks the range too.
+      auto* selector = new pqDualVisibilityRangeSelector(e.Widget);
+      QObject::connect(selector, &pqDualVisibilityRangeSelector::rangeSelected, this,
+        [this](double low, double high) { this->setPETRange(low, high); });
       this->RangeLow->setToolTip(tr("Lowest bin centre counted"));
       this->RangeHigh->setToolTip(tr("Highest bin centre counted"));
       groupLayout->addLayout(row);
@@ -332,8 +338,12 @@ double pqDualVisibilityPanel::rangeShare() const
 
 void pqDualVisibilityPanel::setPETRange(double low, double high)
 {
-  this->RangeLow->setValue(low);
-  this->RangeHigh->setValue(high);
+  {
+    QSignalBlocker b1(this->RangeLow), b2(this->RangeHigh); // one readout for both ends
+    this->RangeLow->setValue(low);
+    this->RangeHigh->setValue(high);
+  }
+  this->updateReadouts();
 }
 
 //-----------------------------------------------------------------------------

@@ -8,7 +8,9 @@
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
 #include <pqDataRepresentation.h>
+#include <pqServer.h>
 #include <pqServerManagerModel.h>
+#include <pqServerResource.h>
 #include <pqTransferFunctionWidget.h>
 #include <pqUndoStack.h>
 #include <pqView.h>
@@ -286,6 +288,15 @@ void pqDualVisibilityPanelTest::run()
       .arg(petTotalAfter));
   vtkSmartPointer<vtkImageData> after = Capture(view);
   this->check(before && after && !SameImage(before, after), "the render changed");
+  if (qEnvironmentVariableIsSet("DUALVISIBILITY_PANEL_TEST_SERVER"))
+  {
+    // Client-server: the histograms were computed on the server and reached the panel; the
+    // checks below read the representation's own table, which lives on the server.
+    pqServer* server = pqActiveObjects::instance().activeServer();
+    this->check(server && server->isRemote(),
+      "the session is remote (" + (server ? server->getResource().toURI() : QString()) + ")");
+    return;
+  }
 
   // A PET range picked in the spin boxes: the readout is the table's sum over that range.
   updates = panel->histogramUpdates();
@@ -406,6 +417,37 @@ void pqDualVisibilityPanelTest::run()
       QString("the mouse drag set the SUV 10 point's opacity to about 0.4 in the proxy (%1): %2")
         .arg(y)
         .arg(Join(pointsAfterDrag)));
+
+    // Shift + drag from SUV 12 down to SUV 4 picks the readout's range; no point changes.
+    auto shifted = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons)
+    {
+      QMouseEvent event(
+        type, at, chart->mapToGlobal(at), Qt::LeftButton, buttons, Qt::ShiftModifier);
+      QCoreApplication::sendEvent(chart, &event);
+      QCoreApplication::processEvents();
+    };
+    const QPoint start = toPixel(12.0, 0.5);
+    const QPoint end = toPixel(4.0, 0.5);
+    shifted(QEvent::MouseButtonPress, start, Qt::LeftButton);
+    for (int step = 1; step <= 4; ++step)
+    {
+      shifted(QEvent::MouseMove, start + (end - start) * step / 4, Qt::LeftButton);
+    }
+    shifted(QEvent::MouseButtonRelease, end, Qt::NoButton);
+    auto* low = panel->findChild<QDoubleSpinBox*>("PETRangeLow");
+    auto* high = panel->findChild<QDoubleSpinBox*>("PETRangeHigh");
+    const double tolerance = 1.5 * pixel + 0.01; // a pixel each way, and the spin box's 2 decimals
+    this->check(low && high && std::abs(low->value() - 4.0) <= tolerance &&
+        std::abs(high->value() - 12.0) <= tolerance,
+      QString("Shift + drag from SUV 12 to 4 set the range spin boxes to %1 to %2 (within %3)")
+        .arg(low ? low->value() : -1)
+        .arg(high ? high->value() : -1)
+        .arg(tolerance));
+    this->check(Points(petPWF) == pointsAfterDrag, "... and left the PET opacity points alone");
+    auto* readout = panel->findChild<QLabel*>("PETRangeReadout");
+    this->check(
+      readout && low && readout->text().contains(QString::number(low->value(), 'g', 6) + " to "),
+      "... and the readout follows: " + (readout ? readout->text() : QString()));
   }
 
   this->checkBusyIndicator(view);

@@ -8,7 +8,11 @@ if (PVPYTHON_EXECUTABLE AND PARAVIEW_EXECUTABLE AND PARAVIEW_USE_QT AND
   add_test(NAME gui.test_panel_gui
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/test_panel_gui.py")
-  set_tests_properties(gui.test_panel_gui PROPERTIES
+  # The same panel against a pvserver on 127.0.0.1: the histograms reach the panel.
+  add_test(NAME gui.test_panel_gui_server
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_panel_gui.py" --server)
+  set_tests_properties(gui.test_panel_gui gui.test_panel_gui_server PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR};DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>;DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
     TIMEOUT 480)
 endif ()

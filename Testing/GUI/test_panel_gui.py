@@ -7,11 +7,18 @@ panel's pqTransferFunctionWidget, pick a PET range in its spin boxes, undo and r
 that the PET opacity function changed, that it is the proxy the Color Map Editor edits, that
 the panel's PET histogram and the render changed, and that the range readout equals the
 representation table's sum over that range; it writes panel_test.log and screenshots, then
-quits ParaView. This script fails on any FAILED line, a missing log or screenshot, or a hang."""
+quits ParaView. This script fails on any FAILED line, a missing log or screenshot, or a hang.
+
+With --server, ParaView connects to a pvserver this script starts on 127.0.0.1 (the plugin
+on both sides, through PV_PLUGIN_PATH) and the in-application test stops after the checks
+that hold there: the histograms, computed on the server, reach the panel's bars and totals
+and follow an edit in the panel, in a remote session."""
 import os
 import shutil
+import socket
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
 
@@ -29,7 +36,8 @@ view.OrientationAxesVisibility = 0
 display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
 t.front_camera(view)
 simple.Render(view)
-output = os.path.join(t.OUTPUT, "panel_gui")
+remote = "--server" in sys.argv
+output = os.path.join(t.OUTPUT, "panel_gui_server" if remote else "panel_gui")
 shutil.rmtree(output, ignore_errors=True)
 os.makedirs(output)
 state = os.path.join(output, "panel_gui.pvsm")
@@ -46,7 +54,21 @@ with open(os.path.join(config, "ParaView", "ParaView-UserSettings.json"), "w") a
 with open(os.path.join(config, "ParaView", "ParaView5.11.0.ini"), "w") as f:
     f.write("[General]\nGeneralSettings.ShowWelcomeDialog=0\n")
 env["XDG_CONFIG_HOME"] = config
-gui = subprocess.Popen([shutil.which("paraview") or "paraview", "--state=" + state], env=env,
+arguments = [shutil.which("paraview") or "paraview", "--state=" + state]
+server = None
+if remote:
+    env["DUALVISIBILITY_PANEL_TEST_SERVER"] = "1"
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    server = subprocess.Popen(["pvserver", "--server-port=%d" % port], env=env,
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 60
+    for line in server.stdout:
+        if "Accepting connection" in line or time.time() > deadline:
+            break
+    arguments.append("--server-url=cs://127.0.0.1:%d" % port)
+gui = subprocess.Popen(arguments, env=env,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 try:
     out, _ = gui.communicate(timeout=400)
@@ -54,6 +76,13 @@ except subprocess.TimeoutExpired:
     gui.kill()
     out, _ = gui.communicate()
     t.check(False, "ParaView did not finish the panel test within 400 s")
+finally:
+    if server is not None:
+        server.terminate()
+        try:
+            server.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
 print((out or "")[-3000:])
 
 log = os.path.join(output, "panel_test.log")
@@ -65,7 +94,7 @@ if t.check(os.path.exists(log), "no panel_test.log: the panel test did not run")
         t.check(not line.startswith("FAILED"), line)
     t.check(lines and lines[-1] == "0 failure(s)", "the panel test did not finish")
 t.check(gui.returncode == 0, "paraview exited with %s" % gui.returncode)
-for shot in ("dual_visibility_panel.png", "dual_visibility_gui.png"):
+for shot in () if remote else ("dual_visibility_panel.png", "dual_visibility_gui.png"):
     path = os.path.join(output, shot)
     t.check(os.path.exists(path) and os.path.getsize(path) > 10000, "no screenshot " + path)
-t.finish("test_panel_gui")
+t.finish("test_panel_gui" + (" --server" if remote else ""))
