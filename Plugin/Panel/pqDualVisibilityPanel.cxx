@@ -144,6 +144,7 @@ void pqDualVisibilityPanel::constructor()
   auto* showRow = new QHBoxLayout();
   showRow->addWidget(new QLabel(tr("Show"), body));
   this->Show = new QComboBox(body);
+  this->Show->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   this->Show->setObjectName("Show");
   this->Show->addItem(tr("Absolute visibility"));
   this->Show->addItem(tr("Share of the total"));
@@ -198,6 +199,8 @@ void pqDualVisibilityPanel::constructor()
       this->RangeHigh->setObjectName("PETRangeHigh");
       for (QDoubleSpinBox* box : { this->RangeLow, this->RangeHigh })
       {
+        box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+        box->setMinimumWidth(60);
         box->setRange(-1e6, 1e6);
         box->setDecimals(2);
         box->setSingleStep(0.5);
@@ -248,6 +251,9 @@ void pqDualVisibilityPanel::constructor()
     e.RangeMax->setObjectName(QString("%1HistogramMax").arg(DefaultName[m]));
     for (QDoubleSpinBox* box : { e.RangeMin, e.RangeMax })
     {
+      // Sharing the row's width: sized for the widest value they would not fit the dock.
+      box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+      box->setMinimumWidth(60);
       box->setRange(-1e6, 1e6);
       box->setDecimals(2);
       box->setKeyboardTracking(false);
@@ -262,6 +268,8 @@ void pqDualVisibilityPanel::constructor()
       e.DataRange, &QCheckBox::toggled, this, [this, m]() { this->setHistogramRange(m); });
     form->addRow(tr("%1 histogram range").arg(DefaultName[m]), row);
     e.NameEdit = new QLineEdit(settings);
+    e.NameEdit->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    e.NameEdit->setMinimumWidth(60);
     e.NameEdit->setObjectName(QString("%1Name").arg(DefaultName[m]));
     e.NameEdit->setToolTip(
       tr("The display's %1: the modality's name in the table's columns").arg(NameProperty[m]));
@@ -459,16 +467,12 @@ void pqDualVisibilityPanel::refresh()
     vtkSMPropertyHelper(source, "View").GetAsProxy() != view->getViewProxy())
   {
     this->releaseHistogramSource();
+    pqScopedUndoExclude notUndoable;
     vtkSMSessionProxyManager* pxm = proxy->GetSessionProxyManager();
     this->HistogramSource.TakeReference(
       vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "VisibilityHistograms")));
-    this->Reducer.TakeReference(
-      vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ReductionFilter")));
-    this->Fetcher.TakeReference(
-      vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ClientServerMoveData")));
-    if (!this->HistogramSource || !this->Reducer || !this->Fetcher)
+    if (!this->HistogramSource)
     {
-      this->releaseHistogramSource();
       this->Status->setText(tr("The DualVisibility plugin's Visibility Histograms source is "
                                "missing: load the plugin on the server too."));
       return;
@@ -477,11 +481,6 @@ void pqDualVisibilityPanel::refresh()
       .Set(port->getSourceProxy(), port->getPortNumber());
     vtkSMPropertyHelper(this->HistogramSource, "View").Set(view->getViewProxy());
     this->HistogramSource->UpdateVTKObjects();
-    vtkSMPropertyHelper(this->Reducer, "Input").Set(this->HistogramSource);
-    this->Reducer->UpdateVTKObjects();
-    vtkSMPropertyHelper(this->Fetcher, "Input").Set(this->Reducer);
-    vtkSMPropertyHelper(this->Fetcher, "OutputDataType").Set(VTK_TABLE);
-    this->Fetcher->UpdateVTKObjects();
   }
   this->setView(view);
   this->scheduleHistogramUpdate();
@@ -511,9 +510,6 @@ void pqDualVisibilityPanel::setView(pqView* view)
 //-----------------------------------------------------------------------------
 void pqDualVisibilityPanel::releaseHistogramSource()
 {
-  // Consumers first, so that no proxy outlives its input's reference to it.
-  this->Fetcher = nullptr;
-  this->Reducer = nullptr;
   this->HistogramSource = nullptr;
 }
 
@@ -521,16 +517,38 @@ void pqDualVisibilityPanel::releaseHistogramSource()
 void pqDualVisibilityPanel::updateHistograms()
 {
   this->UpdatePending = false;
-  if (!this->HistogramSource || !this->Fetcher)
+  if (!this->HistogramSource)
   {
     return;
   }
+  // The panel's own proxies are not the user's steps: Edit > Undo must not meet them.
+  pqScopedUndoExclude notUndoable;
   // The source's table changes with every render of the display, not with its properties.
   this->HistogramSource->MarkModified(this->HistogramSource);
-  this->Reducer->UpdatePipeline();
-  this->Fetcher->UpdatePipeline();
-  auto* fetcher = vtkAlgorithm::SafeDownCast(this->Fetcher->GetClientSideObject());
-  vtkTable* fetched = fetcher ? vtkTable::SafeDownCast(fetcher->GetOutputDataObject(0)) : nullptr;
+  this->HistogramSource->UpdatePipeline();
+  // To the client through a reduction and a move made for this fetch, as servermanager.Fetch
+  // does: kept from one fetch to the next, the client's move did not always execute when the
+  // server's did, and the client then read the server's next message as data (ParaView
+  // aborted on the wrong tag in client-server mode).
+  vtkSMSessionProxyManager* pxm = this->HistogramSource->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMSourceProxy> reducer;
+  vtkSmartPointer<vtkSMSourceProxy> fetcher;
+  reducer.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ReductionFilter")));
+  fetcher.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ClientServerMoveData")));
+  vtkTable* fetched = nullptr;
+  if (reducer && fetcher)
+  {
+    vtkSMPropertyHelper(reducer, "Input").Set(this->HistogramSource);
+    reducer->UpdateVTKObjects();
+    vtkSMPropertyHelper(fetcher, "Input").Set(reducer);
+    vtkSMPropertyHelper(fetcher, "OutputDataType").Set(VTK_TABLE);
+    fetcher->UpdateVTKObjects();
+    fetcher->UpdatePipeline();
+    auto* algorithm = vtkAlgorithm::SafeDownCast(fetcher->GetClientSideObject());
+    fetched = algorithm ? vtkTable::SafeDownCast(algorithm->GetOutputDataObject(0)) : nullptr;
+  }
   this->Table = vtkSmartPointer<vtkTable>::New();
   if (fetched)
   {
@@ -707,8 +725,7 @@ void pqDualVisibilityPanel::setShowsFractions(bool fractions)
 
 QString pqDualVisibilityPanel::warning() const
 {
-  return this->Warning->isVisible() || !this->Warning->isHidden() ? this->Warning->text()
-                                                                  : QString();
+  return this->Warning->isHidden() ? QString() : this->Warning->text();
 }
 
 //-----------------------------------------------------------------------------

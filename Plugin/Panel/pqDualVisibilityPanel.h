@@ -165,8 +165,6 @@ private:
   QPointer<pqView> View;
   vtkSmartPointer<vtkEventQtSlotConnect> RepresentationConnection;
   vtkSmartPointer<vtkSMSourceProxy> HistogramSource;
-  vtkSmartPointer<vtkSMSourceProxy> Reducer;
-  vtkSmartPointer<vtkSMSourceProxy> Fetcher;
   vtkSmartPointer<vtkTable> Table;
   double RangeVisibility = 0.0;
   double RangeShare = 0.0;

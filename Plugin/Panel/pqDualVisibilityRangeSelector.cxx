@@ -5,15 +5,17 @@
 #include <pqTransferFunctionWidget.h>
 
 #include <QVTKOpenGLNativeWidget.h>
-#include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
+#include <vtkControlPointsItem.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPropCollection.h>
+#include <vtkRect.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <vtkVector.h>
 
 #include <QMouseEvent>
 
@@ -66,23 +68,26 @@ pqDualVisibilityRangeSelector::pqDualVisibilityRangeSelector(pqTransferFunctionW
 //-----------------------------------------------------------------------------
 bool pqDualVisibilityRangeSelector::valueAt(int x, double& value) const
 {
+  // Mapped as the editor maps a click: through the control points item's own transform (the
+  // chart's, with the item's shift and scale), from the scene's device pixels.
   vtkChartXY* chart = FindChart(this->Chart);
-  vtkAxis* axis = chart ? chart->GetAxis(vtkAxis::BOTTOM) : nullptr;
-  if (!axis)
+  for (vtkIdType i = 0; chart && i < chart->GetNumberOfPlots(); ++i)
   {
-    return false;
+    if (auto* points = vtkControlPointsItem::SafeDownCast(chart->GetPlot(i)))
+    {
+      const float pixel = static_cast<float>(x * this->Chart->devicePixelRatioF());
+      const vtkVector2f item = points->MapFromScene(vtkVector2f(pixel, 0.0f));
+      // vtkPlot's inverse shift and scale (its TransformScreenToData is protected).
+      const vtkRectd shiftScale = points->GetShiftScale();
+      if (shiftScale.GetWidth() == 0.0)
+      {
+        return false;
+      }
+      value = item.GetX() / shiftScale.GetWidth() - shiftScale.GetX();
+      return true;
+    }
   }
-  // The axis' ends in the scene's pixels (device pixels, y up; x is all that matters here).
-  const float* p1 = axis->GetPoint1();
-  const float* p2 = axis->GetPoint2();
-  if (!(p2[0] > p1[0]))
-  {
-    return false;
-  }
-  const double pixel = x * this->Chart->devicePixelRatioF();
-  const double t = std::min(1.0, std::max(0.0, (pixel - p1[0]) / (p2[0] - p1[0])));
-  value = axis->GetMinimum() + t * (axis->GetMaximum() - axis->GetMinimum());
-  return true;
+  return false;
 }
 
 //-----------------------------------------------------------------------------

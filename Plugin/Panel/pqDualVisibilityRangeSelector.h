@@ -6,7 +6,7 @@
  *
  * An event filter on the chart widget inside a pqTransferFunctionWidget: a left-button drag
  * with Shift held selects the values between where it started and where the mouse is, in the
- * chart's data units (read from the chart's own bottom axis: its ends in pixels and values),
+ * chart's data units (mapped as the editor maps a click: through its control points item),
  * and emits rangeSelected() as the mouse moves. Those events do not reach the editor, so no
  * control point is added or moved; without Shift the editor behaves as always.
  */

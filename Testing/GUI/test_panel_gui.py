@@ -3,10 +3,13 @@ application. pvpython saves a state (the phantom CT shown as Dual Visibility Vol
 PET); `paraview --state` opens it with the plugin on PV_PLUGIN_PATH and
 DUALVISIBILITY_PANEL_TEST set, which makes the plugin's pqDualVisibilityPanelTest
 (Plugin/Panel) select the display, show the panel, move a PET opacity control point in the
-panel's pqTransferFunctionWidget, pick a PET range in its spin boxes, undo and redo. It asserts
+panel's pqTransferFunctionWidget, pick a PET range in its spin boxes, undo and redo, drag a
+point and Shift-drag a range with the mouse, switch bars and readouts to shares, set the PET
+histogram range and name in the panel, and move an ROI box behind the camera. It asserts
 that the PET opacity function changed, that it is the proxy the Color Map Editor edits, that
-the panel's PET histogram and the render changed, and that the range readout equals the
-representation table's sum over that range; it writes panel_test.log and screenshots, then
+the panel's PET histogram and the render changed, that the range readout equals the
+representation table's sum over that range, and what each later step must change (the list
+is in Plugin/Panel/README.md); it writes panel_test.log and screenshots, then
 quits ParaView. This script fails on any FAILED line, a missing log or screenshot, or a hang.
 
 With --server, ParaView connects to a pvserver this script starts on 127.0.0.1 (the plugin
