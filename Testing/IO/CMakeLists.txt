@@ -30,7 +30,8 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   set(io_env
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${DUALVISIBILITY_PYTHON_DIR}"
     "DUALVISIBILITY_PLUGIN=$<TARGET_FILE:DualVisibility>"
-    "DUALVISIBILITY_DATA_DIR=${DUALVISIBILITY_DATA_DIR}")
+    "DUALVISIBILITY_DATA_DIR=${DUALVISIBILITY_DATA_DIR}"
+    "DUALVISIBILITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
   add_test(NAME "pvpython.io_proxies"
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_io_proxies.py")
@@ -44,9 +45,19 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
             "${PROJECT_SOURCE_DIR}/examples/Python/open_dicom_study.py"
             "${DUALVISIBILITY_DATA_DIR}/STS_001")
+  # The path of examples/Python/sts001_tumour.py: the GTV's own histograms and uptake.
+  add_test(NAME "pvpython.io_sts001_tumour"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_sts001_tumour.py")
+  add_test(NAME "pvpython.io_sts001_tumour_example"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${PROJECT_SOURCE_DIR}/examples/Python/sts001_tumour.py"
+            "${DUALVISIBILITY_DATA_DIR}/STS_001" --size 160 120 --sample-distance 3
+            --output "${CMAKE_BINARY_DIR}/Testing/Temporary/sts001_example")
   # Exit code 125: the real data is absent, the test is skipped (and says so).
   set_tests_properties("pvpython.io_proxies" "pvpython.io_open_dicom" "pvpython.io_open_dicom_study"
-    "pvpython.io_rtstruct"
+    "pvpython.io_rtstruct" "pvpython.io_sts001_tumour"
+    "pvpython.io_sts001_tumour_example"
     PROPERTIES
     ENVIRONMENT "${io_env}"
     SKIP_RETURN_CODE 125)
