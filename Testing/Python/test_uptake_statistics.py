@@ -108,4 +108,12 @@ try:
 except ValueError as error:
     t.check("threshold_mode" in str(error), "refused with %s" % error)
 
+# A label map that is not image data (the RT Structure Set Reader's contours, say) was set
+# without a word, and the pipeline's refusal left an empty table: no rows, no InvalidReason.
+try:
+    rows = pv.uptake_rows(pv.uptake_statistics(pet, label_map=simple.Sphere()))
+    t.check(False, "a polydata label map gave rows %r" % rows)
+except ValueError as error:
+    t.check("vtkPolyData" in str(error), "refused with %s" % error)
+
 t.finish("test_uptake_statistics")

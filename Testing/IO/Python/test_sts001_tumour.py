@@ -127,6 +127,16 @@ check(abs(row["SUVmean"] - suv[in_gtv].mean()) <= 1e-6 * suv[in_gtv].mean(),
       "GTV SUVmean %.7g, numpy %.7g" % (row["SUVmean"], suv[in_gtv].mean()))
 check(row["SUVmax"] <= result["uptake"]["box"]["SUVmax"], "the GTV is hotter than its box")
 
+# The reader itself as label map (its output 0 is the contours, polydata) is refused, naming
+# the data type, instead of an empty table that reads as "no regions".
+try:
+    rows = example.pv.uptake_rows(example.pv.uptake_statistics(result["pet"],
+                                                               label_map=result["rtstruct"]))
+    check(False, "the structure set's contours as label map gave rows %r" % rows)
+except ValueError as error:
+    check("vtkPolyData" in str(error) and "OutputPort(reader, 1)" in str(error),
+          "refused with: %s" % error)
+
 # The GTV's volume against the contours' own.
 contour_ml = contour_volume_ml(servermanager.Fetch(result["rtstruct"], idx=0))
 spacing = labels.GetSpacing()
