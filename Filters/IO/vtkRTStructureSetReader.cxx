@@ -179,7 +179,10 @@ int vtkRTStructureSetReader::CanReadFile(const char* path)
 
 int vtkRTStructureSetReader::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // Any data object, so that a reference grid that is not image data (pvpython's
+  // RTStructureSetReader(FileName=...) takes the active source as its first input) is
+  // ignored with a warning instead of the pipeline refusing the contours as well.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
@@ -266,9 +269,15 @@ int vtkRTStructureSetReader::RequestData(
     return 0;
   }
   this->FillContours(contours);
-  vtkImageData* grid = inputVector[0]->GetNumberOfInformationObjects() > 0
-    ? vtkImageData::GetData(inputVector[0], 0)
+  vtkDataObject* reference = inputVector[0]->GetNumberOfInformationObjects() > 0
+    ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
+  vtkImageData* grid = vtkImageData::SafeDownCast(reference);
+  if (reference && !grid)
+  {
+    vtkWarningMacro(<< "the Reference Grid is a " << reference->GetClassName()
+                    << ", not image data: it is ignored and the label map is empty");
+  }
   if (grid)
   {
     this->FillLabelMap(grid, labels);

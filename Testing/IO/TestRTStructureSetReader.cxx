@@ -19,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTrivialProducer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnsignedShortArray.h>
 
@@ -243,6 +244,27 @@ TEST_F(RTStructureSet, LabelMapOnAReferenceGrid)
   EXPECT_EQ(FieldString(labels, "InvalidReason"), "(absent)");
   EXPECT_TRUE(messages->HasWarning("'Planned_but_empty': it has no contours"))
     << messages->Summary();
+}
+
+// A reference grid that is not image data (pvpython's RTStructureSetReader(FileName=...) takes
+// the active source, a Sphere say): the pipeline refused the whole reader, contours too.
+TEST_F(RTStructureSet, ReferenceGridThatIsNotImageDataIsIgnoredWithAWarning)
+{
+  const std::string path = this->Write(TypicalSet());
+  vtkNew<vtkPolyData> notAGrid;
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(notAGrid);
+  vtkNew<vtkRTStructureSetReader> reader;
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(reader);
+  reader->SetFileName(path.c_str());
+  reader->SetReferenceGridConnection(producer->GetOutputPort());
+  reader->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
+  EXPECT_TRUE(messages->HasWarning("the Reference Grid is a vtkPolyData, not image data"))
+    << messages->Summary();
+  EXPECT_EQ(reader->GetContours()->GetNumberOfLines(), 8 + 2) << "ring and pair";
+  EXPECT_EQ(reader->GetLabelMap()->GetNumberOfPoints(), 0);
 }
 
 // Contour planes between the grid's slices, and beyond its last slice.
