@@ -170,24 +170,27 @@ struct GridSpec
   double Spacing[3];
 };
 
-// Paints one modality (0 CT, 1 PET) on one grid.
+// Paints one modality (0 CT, 1 PET) on the points of @a extent (a sub-extent of the grid:
+// a piece) into @a out, which holds that extent's points.
 void Paint(const std::vector<Structure>& anatomy, int modality, const GridSpec& grid,
-  double edgeWidth, bool noise, float* out)
+  const int extent[6], double edgeWidth, bool noise, float* out)
 {
   double origin[3];
   GridOrigin(grid.Dimensions, grid.Spacing, origin);
   const vtkIdType nx = grid.Dimensions[0];
   const vtkIdType ny = grid.Dimensions[1];
+  const vtkIdType pieceX = extent[1] - extent[0] + 1;
+  const vtkIdType pieceY = extent[3] - extent[2] + 1;
   const double background = modality == 0 ? -1000.0 : 0.0;
 
-  dualvis::ParallelFor(0, grid.Dimensions[2],
+  dualvis::ParallelFor(extent[4], extent[5] + 1,
     [&](vtkIdType k0, vtkIdType k1)
     {
       for (vtkIdType k = k0; k < k1; ++k)
       {
-        for (vtkIdType j = 0; j < ny; ++j)
+        for (vtkIdType j = extent[2]; j <= extent[3]; ++j)
         {
-          for (vtkIdType i = 0; i < nx; ++i)
+          for (vtkIdType i = extent[0]; i <= extent[1]; ++i)
           {
             const double p[3] = { origin[0] + i * grid.Spacing[0], origin[1] + j * grid.Spacing[1],
               origin[2] + k * grid.Spacing[2] };
@@ -202,14 +205,16 @@ void Paint(const std::vector<Structure>& anatomy, int modality, const GridSpec& 
               const double w = Coverage(SignedDistance(s, p), edgeWidth);
               value += w * (target - value);
             }
-            const vtkIdType id = i + nx * (j + ny * k);
+            const vtkIdType id = i + nx * (j + ny * k); // the noise follows the whole grid
             if (noise)
             {
               const double n =
                 0.5 * (HashNoise(id, 1 + modality) + HashNoise(id, 17 + modality)); // triangular
               value += modality == 0 ? (value > -900.0 ? 15.0 * n : 5.0 * n) : 0.1 * value * n;
             }
-            out[id] = static_cast<float>(modality == 1 ? std::max(value, 0.0) : value);
+            const vtkIdType at =
+              (i - extent[0]) + pieceX * ((j - extent[2]) + pieceY * (k - extent[4]));
+            out[at] = static_cast<float>(modality == 1 ? std::max(value, 0.0) : value);
           }
         }
       }
@@ -272,6 +277,8 @@ int vtkPETCTPhantomSource::RequestInformation(
     info->Set(vtkDataObject::SPACING(), g.Spacing[0], g.Spacing[1], g.Spacing[2]);
     info->Set(vtkDataObject::ORIGIN(), origin, 3);
     vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+    // Piece requests (MPI ranks) are answered with sub-extents: each rank paints only its own.
+    info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   }
   return 1;
 }
@@ -291,8 +298,20 @@ int vtkPETCTPhantomSource::RequestData(
     double origin[3];
     GridOrigin(grid.Dimensions, grid.Spacing, origin);
 
-    image->SetExtent(
-      0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
+    // The requested extent (the whole grid, or a piece's sub-extent), within the grid.
+    int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
+      grid.Dimensions[2] - 1 };
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+    {
+      int requested[6];
+      info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+      for (int a = 0; a < 3; ++a)
+      {
+        extent[2 * a] = std::max(extent[2 * a], requested[2 * a]);
+        extent[2 * a + 1] = std::min(extent[2 * a + 1], requested[2 * a + 1]);
+      }
+    }
+    image->SetExtent(extent);
     image->SetSpacing(grid.Spacing);
     image->SetOrigin(origin);
     image->AllocateScalars(VTK_FLOAT, 1);
@@ -301,7 +320,7 @@ int vtkPETCTPhantomSource::RequestData(
 
     const double finest = std::min({ grid.Spacing[0], grid.Spacing[1], grid.Spacing[2] });
     const double edge = ct ? 0.5 * finest : std::max(finest, 6.0);
-    Paint(anatomy, port, grid, edge, this->Noise, scalars->GetPointer(0));
+    Paint(anatomy, port, grid, extent, edge, this->Noise, scalars->GetPointer(0));
     this->UpdateProgress(0.5 * (port + 1));
   }
   return 1;

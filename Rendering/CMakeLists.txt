@@ -12,7 +12,10 @@ set(shaders
   glsl/vtkDualVisibilitySkipDeclarations.glsl
   glsl/vtkDualVisibilitySkipRayInit.glsl
   glsl/vtkDualVisibilitySkipStep.glsl
-  glsl/vtkDualVisibilitySkipExit.glsl)
+  glsl/vtkDualVisibilitySkipExit.glsl
+  glsl/vtkDualVisibilityScreenDeclarations.glsl
+  glsl/vtkDualVisibilityScreenRayInit.glsl
+  glsl/vtkDualVisibilityScreenExit.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)
@@ -30,11 +33,13 @@ vtk_module_add_module(DualVisibility::Rendering
                   dualvisEmptySpace.cxx
                   dualvisHistogramBuffer.cxx
                   dualvisLevelOfDetail.cxx
+                  dualvisScreenBuffer.cxx
                   dualvisShaderHooks.cxx
   PRIVATE_HEADERS ${shader_headers}
                   dualvisEmptySpace.h
                   dualvisHistogramBuffer.h
                   dualvisLevelOfDetail.h
+                  dualvisScreenBuffer.h
                   dualvisShaderHooks.h)
 vtk_module_compile_options(DualVisibility::Rendering
   PRIVATE ${DUALVISIBILITY_WARNINGS})

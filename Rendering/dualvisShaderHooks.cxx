@@ -6,6 +6,9 @@
 #include "vtkDualVisibilityDeclarations.h"
 #include "vtkDualVisibilityPointBounds.h"
 #include "vtkDualVisibilityRayInit.h"
+#include "vtkDualVisibilityScreenDeclarations.h"
+#include "vtkDualVisibilityScreenExit.h"
+#include "vtkDualVisibilityScreenRayInit.h"
 #include "vtkDualVisibilitySkipDeclarations.h"
 #include "vtkDualVisibilitySkipExit.h"
 #include "vtkDualVisibilitySkipRayInit.h"
@@ -42,6 +45,8 @@ const std::string AccumulateMarker = "if (dvAccumulate != 0)";
 const std::string RayInitEndLine = "g_jitterValue = jitterValue;";
 const std::string RayLoopStart = "while (!g_exit)\n  {";
 const std::string PickingExitTag = "//VTK::Picking::Exit";
+// Several MPI ranks: after VTK's fragment output, where g_fragColor.a is the ray's final alpha.
+const std::string RenderToImageExitTag = "//VTK::RenderToImage::Exit";
 // VTK 9.2's loop text that the skip reproduces (the advance and both stop tests, raycasterfs
 // and the Terminate::Impl text): if VTK's loop changes, skipping must not run.
 const std::string VTKLoopText[] = { "g_dataPos += g_dirStep;",
@@ -78,6 +83,10 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
     // The extension must follow #version directly, before any declaration.
     declarations += "#extension GL_ARB_shader_storage_buffer_object : require\n";
     declarations += vtkDualVisibilityDeclarations;
+    if (layout.Distributed)
+    {
+      declarations += vtkDualVisibilityScreenDeclarations;
+    }
   }
   if (layout.Skipping)
   {
@@ -91,7 +100,15 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
   property->AddFragmentShaderReplacement(SystemTag, false, declarations, false);
   if (layout.Histograms)
   {
-    property->AddFragmentShaderReplacement(MatricesTag, false, vtkDualVisibilityRayInit, false);
+    property->AddFragmentShaderReplacement(MatricesTag, false,
+      std::string(vtkDualVisibilityRayInit) +
+        (layout.Distributed ? vtkDualVisibilityScreenRayInit : ""),
+      false);
+    if (layout.Distributed)
+    {
+      property->AddFragmentShaderReplacement(RenderToImageExitTag, false,
+        std::string(vtkDualVisibilityScreenExit) + RenderToImageExitTag, false);
+    }
     property->AddFragmentShaderReplacement(
       CompositingLine, false, std::string(vtkDualVisibilityAccumulate) + CompositingLine, true);
   }
@@ -124,6 +141,7 @@ void ShaderHooks::Remove(vtkShaderProperty* property)
   property->ClearFragmentShaderReplacement(RayInitEndLine, false);
   property->ClearFragmentShaderReplacement(RayLoopStart, false);
   property->ClearFragmentShaderReplacement(PickingExitTag, false);
+  property->ClearFragmentShaderReplacement(RenderToImageExitTag, false);
   for (int i = 0; i < MaximumInputs; ++i)
   {
     property->ClearFragmentShaderReplacement(TexturePositionStart(i), false);
@@ -157,6 +175,14 @@ std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayou
         std::to_string(accumulations) + " times in VTK's ray-cast shader, expected " +
         std::to_string(inputs);
     }
+  }
+  if (layout.Histograms && layout.Distributed &&
+    (source.find("buffer DualVisibilityScreen") == std::string::npos ||
+      Count(source, "g_dvFront = g_dvPixel >= 0 ? dvScreen[g_dvPixel]") != 1 ||
+      Count(source, "dvScreen[g_dvPixel] = g_fragColor.a;") != 1))
+  {
+    return "a hook of several MPI ranks (the screen buffer, VTK's '" + MatricesTag + "' or '" +
+      RenderToImageExitTag + "') is not in VTK's ray-cast shader";
   }
   if (layout.MultiVolume)
   {

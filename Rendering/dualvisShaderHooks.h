@@ -22,11 +22,13 @@ struct ShaderHookLayout
   bool MultiVolume = false; ///< VTK's multi-volume shader (vtkMultiVolume with 2 inputs)
   bool Histograms = false;  ///< accumulate visibility (needs shader storage buffers)
   bool Skipping = false;    ///< empty-space skipping and tight ray bounds (dualvisEmptySpace.h)
+  bool Distributed = false; ///< several MPI ranks: the screen buffer (alpha image, T_front)
 
   bool operator==(const ShaderHookLayout& o) const
   {
     return this->Inputs == o.Inputs && this->MultiVolume == o.MultiVolume &&
-      this->Histograms == o.Histograms && this->Skipping == o.Skipping;
+      this->Histograms == o.Histograms && this->Skipping == o.Skipping &&
+      this->Distributed == o.Distributed;
   }
   bool operator!=(const ShaderHookLayout& o) const { return !(*this == o); }
 };
@@ -38,7 +40,9 @@ public:
   /// always, in multi-volume mode, each input kept inside its point bounds; with histograms,
   /// the buffer declaration, the ROI frame at ray start and the accumulation before VTK's
   /// compositing line; with skipping, the occupancy buffer, the tight ray bounds at ray start,
-  /// the skip at the top of VTK's ray loop and the skip counter at the end.
+  /// the skip at the top of VTK's ray loop and the skip counter at the end; distributed (with
+  /// histograms), the screen buffer, each ray's pixel and T_front at ray start and its alpha
+  /// written at the end.
   static void Install(vtkShaderProperty* property, const ShaderHookLayout& layout);
   static void Remove(vtkShaderProperty* property);
 

@@ -7,6 +7,7 @@
 #include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
 #include "dualvisLevelOfDetail.h"
+#include "dualvisScreenBuffer.h"
 #include "dualvisShaderHooks.h"
 #include "dualvisTransferFunctionCheck.h"
 
@@ -21,6 +22,7 @@
 #include <vtkMultiVolume.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLRenderPass.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
@@ -80,6 +82,24 @@ struct vtkDualVisibilityVolumeMapper::Internals
   vtkWeakPointer<vtkDataArray> Scanned[MaximumInputs];
   vtkMTimeType ScannedTime[MaximumInputs] = { 0, 0 };
   bool ScannedFinite[MaximumInputs] = { true, true };
+
+  // Distributed rendering (issue 13): which pass is drawn, the alpha image it recorded, the
+  // T_front and data ranges of a CountBehind, the exact sums of the last count.
+  enum class Pass
+  {
+    Single,
+    RecordAlpha,
+    CountBehind
+  };
+  Pass CurrentPass = Pass::Single;
+  dualvis::ScreenBuffer Screen;
+  std::vector<float> Alpha;
+  int AlphaSize[2] = { 0, 0 };
+  bool AlphaRecorded = false;
+  const std::vector<float>* Front = nullptr;
+  const double* DataRanges = nullptr;
+  std::vector<vtkTypeUInt64> Sums;
+  vtkNew<vtkOpenGLFramebufferObject> OffScreen;
 
   bool IsFinite(int port, vtkDataArray* array)
   {
@@ -148,6 +168,108 @@ double vtkDualVisibilityVolumeMapper::GetLastOccupancySeconds()
 vtkIdType vtkDualVisibilityVolumeMapper::GetBlockTableBytes()
 {
   return static_cast<vtkIdType>(this->Internal->Skipping.BlockTableBytes);
+}
+
+void vtkDualVisibilityVolumeMapper::SetDistributedRendering(bool distributed)
+{
+  if (this->DistributedRendering != distributed)
+  {
+    this->DistributedRendering = distributed;
+    this->Modified();
+  }
+}
+
+bool vtkDualVisibilityVolumeMapper::GetAlphaImage(std::vector<float>& alpha, int size[2])
+{
+  Internals& internal = *this->Internal;
+  if (!internal.AlphaRecorded)
+  {
+    alpha.clear();
+    size[0] = size[1] = 0;
+    return false;
+  }
+  alpha = internal.Alpha;
+  size[0] = internal.AlphaSize[0];
+  size[1] = internal.AlphaSize[1];
+  return true;
+}
+
+const std::vector<vtkTypeUInt64>& vtkDualVisibilityVolumeMapper::GetFixedPointSums()
+{
+  return this->Internal->Sums;
+}
+
+bool vtkDualVisibilityVolumeMapper::SetFixedPointSums(const std::vector<vtkTypeUInt64>& sums)
+{
+  Internals& internal = *this->Internal;
+  const int bins = this->Settings.GetNumberOfBins();
+  if (internal.Sums.empty() || sums.size() != internal.Sums.size() || internal.Modalities.empty() ||
+    internal.Modalities[0].Histogram.GetNumberOfBins() != bins)
+  {
+    return false;
+  }
+  std::vector<std::uint32_t> words(2 * sums.size());
+  for (std::size_t i = 0; i < sums.size(); ++i)
+  {
+    words[2 * i] = static_cast<std::uint32_t>(sums[i] & 0xffffffffu);
+    words[2 * i + 1] = static_cast<std::uint32_t>(sums[i] >> 32);
+  }
+  for (dualvis::ModalityHistogram& m : internal.Modalities)
+  {
+    m.Histogram = dualvis::VisibilityHistogram(bins);
+  }
+  this->FillTable(words, static_cast<int>(internal.Modalities.size()));
+  return true;
+}
+
+void vtkDualVisibilityVolumeMapper::CountBehind(vtkRenderer* ren, vtkVolume* vol,
+  const std::vector<float>& front, const int size[2], const double dataRanges[4])
+{
+  Internals& internal = *this->Internal;
+  internal.Sums.clear();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!this->DistributedRendering || !renWin || w != size[0] || h != size[1] ||
+    front.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
+  {
+    this->SetInvalid("the transparency in front of this piece does not fit the viewport (" +
+      std::to_string(size[0]) + " x " + std::to_string(size[1]) + " for " + std::to_string(w) +
+      " x " + std::to_string(h) + "), or distributed rendering is off");
+    return;
+  }
+  // Off screen, into a framebuffer of our own: the image IceT composited stays as it is, and
+  // nothing opaque is in front (the depth buffer is cleared).
+  renWin->MakeCurrent();
+  vtkOpenGLState* state = renWin->GetState();
+  state->PushFramebufferBindings();
+  vtkOpenGLFramebufferObject* fbo = internal.OffScreen;
+  fbo->SetContext(renWin);
+  const int* have = fbo->GetLastSize();
+  if (!fbo->GetFBOIndex() || have[0] != x0 + w || have[1] != y0 + h)
+  {
+    fbo->PopulateFramebuffer(x0 + w, y0 + h, true, 1, VTK_UNSIGNED_CHAR, true, 24, 0);
+  }
+  fbo->Bind();
+  fbo->ActivateBuffer(0);
+  {
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglViewport(x0, y0, w, h);
+    state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    state->vtkglClearDepth(1.0);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    internal.CurrentPass = Internals::Pass::CountBehind;
+    internal.Front = &front;
+    internal.DataRanges = dataRanges;
+    this->Render(ren, vol);
+    internal.CurrentPass = Internals::Pass::Single;
+    internal.Front = nullptr;
+    internal.DataRanges = nullptr;
+  }
+  state->PopFramebufferBindings();
 }
 
 void vtkDualVisibilityVolumeMapper::SetComputeHistograms(bool compute)
@@ -274,6 +396,8 @@ void vtkDualVisibilityVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internal->Buffer.Release(window);
   this->Internal->Skipping.Release(window);
+  this->Internal->Screen.Release(window);
+  this->Internal->OffScreen->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -345,6 +469,7 @@ void vtkDualVisibilityVolumeMapper::SetInvalid(const std::string& reason)
 {
   Internals& internal = *this->Internal;
   internal.Table->Initialize();
+  internal.Sums.clear();
   std::fill_n(internal.Totals, MaximumInputs, 0.0);
   this->HistogramsValid = false;
   this->InvalidReason = reason;
@@ -431,6 +556,12 @@ void vtkDualVisibilityVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   internal.ReachedGPURender = false;
+  if (internal.CurrentPass != Internals::Pass::CountBehind)
+  {
+    internal.CurrentPass =
+      this->DistributedRendering ? Internals::Pass::RecordAlpha : Internals::Pass::Single;
+    internal.AlphaRecorded = false;
+  }
   // Level of detail: this render's ImageSampleDistance (dualvisLevelOfDetail.h); VTK's own
   // AutoAdjustSampleDistances (which would replace SampleDistance) is hidden from VTK.
   const float imageSampleDistance = this->ImageSampleDistance;
@@ -541,6 +672,10 @@ std::string vtkDualVisibilityVolumeMapper::FindInvalidReason(
   {
     return settingsProblem;
   }
+  if (this->DistributedRendering && internal.Frame.ImageSampleDistance != 1.0f)
+  {
+    return "several MPI ranks need ImageSampleDistance 1 (T_front is one value per pixel)";
+  }
   if (vol->GetPropertyKeys() && vol->GetPropertyKeys()->Has(vtkOpenGLRenderPass::RenderPasses()))
   {
     return "volumetric depth peeling (translucent geometry) splits rays over several passes";
@@ -569,7 +704,9 @@ std::string vtkDualVisibilityVolumeMapper::SetHistogramUniforms(
         this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
       double data[2];
       scalars->GetFiniteRange(data, 0);
-      const dualvis::ResolvedRange resolved = this->Settings.ResolveRange(port, data);
+      // Several ranks resolve automatic ranges on the whole data's range, not the piece's.
+      const double* whole = internal.DataRanges ? internal.DataRanges + 2 * port : data;
+      const dualvis::ResolvedRange resolved = this->Settings.ResolveRange(port, whole);
       if (resolved.Status == dualvis::RangeStatus::Invalid)
       {
         reason = resolved.Message + " (input " + std::to_string(port) + ")";
@@ -612,6 +749,12 @@ void vtkDualVisibilityVolumeMapper::FillTable(const std::vector<std::uint32_t>& 
   internal.Table->Initialize();
   std::fill_n(internal.Totals, MaximumInputs, 0.0);
   const int bins = this->Settings.GetNumberOfBins();
+  internal.Sums.assign(words.size() / 2, 0); // exact sums of every input slot, for the ranks
+  for (std::size_t i = 0; i < internal.Sums.size(); ++i)
+  {
+    internal.Sums[i] = static_cast<std::uint64_t>(words[2 * i]) |
+      (static_cast<std::uint64_t>(words[2 * i + 1]) << 32);
+  }
   for (std::size_t m = 0; m < internal.Modalities.size() && static_cast<int>(m) < inputs; ++m)
   {
     for (int b = 0; b < bins; ++b)
@@ -681,6 +824,7 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   layout.MultiVolume = multiMode;
   layout.Histograms = this->ComputeHistograms && supported;
   layout.Skipping = this->EmptySpaceSkipping && supported;
+  layout.Distributed = this->DistributedRendering && layout.Histograms;
   if (internal.HookedProperty &&
     (internal.HookedProperty != shaderProperty || internal.HookedLayout != layout))
   {
@@ -713,6 +857,26 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     uniforms->SetUniformi("dvAccumulate", reason.empty() ? 1 : 0);
   }
+  // Several ranks: the first pass records the alpha image and counts nothing; CountBehind's
+  // pass reads T_front (the same shader, switched by dvScreenMode).
+  const bool counting = internal.CurrentPass == Internals::Pass::CountBehind;
+  int screen[2] = { 0, 0 };
+  std::string screenProblem;
+  if (layout.Distributed)
+  {
+    int origin[2];
+    ren->GetTiledSizeAndOrigin(screen, screen + 1, origin, origin + 1);
+    uniforms->SetUniform2i("dvScreenSize", screen);
+    uniforms->SetUniformi("dvScreenMode", counting ? 2 : 1);
+    if (!counting)
+    {
+      uniforms->SetUniformi("dvAccumulate", 0);
+    }
+    const std::vector<float> zeros(
+      counting ? 0 : static_cast<std::size_t>(screen[0]) * static_cast<std::size_t>(screen[1]),
+      0.0f);
+    screenProblem = internal.Screen.Prepare(renWin, counting ? *internal.Front : zeros);
+  }
   if (layout.Skipping)
   {
     internal.Skipping.Prepare(this, vol, renWin, uniforms, multiMode, inputs);
@@ -734,6 +898,22 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // visible samples: its histograms are invalid (and skipping stays off from now on).
   const std::string skippingProblem =
     layout.Skipping ? internal.Skipping.Finish(this) : std::string();
+  if (layout.Distributed)
+  {
+    if (counting)
+    {
+      internal.Screen.Unbind();
+    }
+    else
+    {
+      const std::string error = internal.Screen.ReadBack(internal.Alpha);
+      screenProblem = screenProblem.empty() ? error : screenProblem;
+      internal.AlphaRecorded = screenProblem.empty();
+      internal.Alpha.resize(static_cast<std::size_t>(screen[0]) * screen[1]);
+      internal.AlphaSize[0] = screen[0];
+      internal.AlphaSize[1] = screen[1];
+    }
+  }
 
   // --- Did every hook land in the shader VTK compiled? --------------------------------------
   std::string hookProblem;
@@ -760,6 +940,17 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   if (reason.empty())
   {
     reason = hookProblem.empty() ? skippingProblem : hookProblem;
+  }
+  if (reason.empty())
+  {
+    reason = screenProblem;
+  }
+  if (reason.empty() && layout.Distributed && !counting)
+  {
+    // Not a problem: the histograms of this piece come from CountBehind. Not warned.
+    reason = "several MPI ranks: this render drew the piece and recorded its alpha image; its "
+             "histograms come from the second pass (CountBehind)";
+    internal.Warned.insert(reason);
   }
   if (prepared)
   {
@@ -792,6 +983,7 @@ void vtkDualVisibilityVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeHistograms: " << (this->ComputeHistograms ? "On" : "Off") << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "DistributedRendering: " << (this->DistributedRendering ? "On" : "Off") << "\n";
   os << indent << "NumberOfBins: " << this->Settings.GetNumberOfBins() << "\n";
   for (int port = 0; port < MaximumInputs; ++port)
   {

@@ -212,6 +212,37 @@ public:
   double GetLastPixelsPerRay();
   ///@}
 
+  ///@{
+  /**
+   * Distributed rendering: several MPI ranks, each drawing its own piece of the data, composited
+   * by IceT in visibility order (issue 13; vtkDualVisibilityVolumeRepresentation drives it).
+   * Off by default. On, every render draws as usual but counts nothing: it records this
+   * volume's alpha image (each viewport pixel's final opacity, GetAlphaImage) and its table is
+   * invalid, saying so. CountBehind then draws the volume again, off screen, with each sample's
+   * visibility multiplied by T_front, the transparency in front of the piece at its pixel
+   * (the product of 1 - alpha of the ranks in front): the piece's histograms are then its
+   * exact share of the whole volume's, and the ranks' shares add up (SetFixedPointSums).
+   * Needs ImageSampleDistance 1 (no level of detail).
+   */
+  void SetDistributedRendering(bool distributed);
+  vtkGetMacro(DistributedRendering, bool);
+  /// The last render's alpha image (viewport pixels, row by row from the lower left) and its
+  /// size; false (and nothing) when the last render did not draw this volume.
+  VTK_WRAPEXCLUDE bool GetAlphaImage(std::vector<float>& alpha, int size[2]);
+  /// Draws @a vol off screen with T_front @a front (one value per viewport pixel, @a size as
+  /// GetAlphaImage's) weighting every sample. @a dataRanges (low, high per input) stands for the
+  /// inputs' finite scalar ranges when resolving automatic histogram ranges: the whole data's,
+  /// so that every rank bins alike. The table, totals and GetFixedPointSums are this piece's.
+  VTK_WRAPEXCLUDE void CountBehind(vtkRenderer* ren, vtkVolume* vol,
+    const std::vector<float>& front, const int size[2], const double dataRanges[4]);
+  /// The exact sums of the last valid count, 64-bit fixed point, [input][bin] (2 x bins);
+  /// empty when it was not valid.
+  VTK_WRAPEXCLUDE const std::vector<vtkTypeUInt64>& GetFixedPointSums();
+  /// Replaces the table by one filled from @a sums (the ranks' GetFixedPointSums added up),
+  /// binned as the last valid CountBehind; false if there was none or the sizes differ.
+  VTK_WRAPEXCLUDE bool SetFixedPointSums(const std::vector<vtkTypeUInt64>& sums);
+  ///@}
+
   /// Checks what VTK cannot be trusted with, then renders; the table is replaced every time.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   vtkMTimeType GetMTime() override;
@@ -237,6 +268,7 @@ protected:
 
   bool ComputeHistograms = true;
   bool EmptySpaceSkipping = true;
+  bool DistributedRendering = false;
   /// Bins, ranges, names, ROI enabled and bounds: the rules shared with the CPU reference.
   dualvis::HistogramSettings Settings;
   vtkMatrix4x4* ROIMatrix = nullptr; // box to world; its rules are in Settings

@@ -13,6 +13,7 @@ set(_vtk_module_no_namespace_abi_mangling ON)
 set(sources
   dualvis/EmptySpace.cxx
   dualvis/ImageGrid.cxx
+  dualvis/PieceOrder.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
   dualvis/VisibilityRayCaster.cxx)
@@ -22,6 +23,7 @@ set(headers
   dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
+  dualvis/PieceOrder.h
   dualvis/SeriesGeometry.h
   dualvis/SUV.h
   dualvis/TransferFunctionTable.h

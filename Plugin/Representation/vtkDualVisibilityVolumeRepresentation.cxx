@@ -1,13 +1,17 @@
 #include "vtkDualVisibilityVolumeRepresentation.h"
 
+#include "dualvis/PieceOrder.h"
 #include "dualvisHistogramRegistry.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTTransferFunctionPresets.h"
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
+#include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCommand.h>
+#include <vtkCommunicator.h>
+#include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -34,7 +38,11 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <array>
+#include <cstring>
+#include <limits>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkDualVisibilityVolumeRepresentation);
 
@@ -136,12 +144,10 @@ vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
   auto* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
-    // Each rank would ray cast only its piece: visibility depends on what lies in front of a
-    // sample, possibly on another rank. Say so rather than publish partial histograms.
-    this->Mapper->ComputeHistogramsOff();
-    this->NoHistogramsReason = "several MPI ranks (" +
-      std::to_string(controller->GetNumberOfProcesses()) +
-      "): each would count only its piece of the rays; run pvserver with one rank";
+    // Each rank draws its piece; the histograms take a second pass (CountAcrossRanks). T_front
+    // is one value per pixel: no level of detail (every render casts one ray per pixel).
+    this->Mapper->SetDistributedRendering(true);
+    this->Mapper->AutoAdjustSampleDistancesOff();
   }
 }
 
@@ -317,6 +323,26 @@ void vtkDualVisibilityVolumeRepresentation::SetVisibility(bool visible)
 }
 
 // --- Pipeline and delivery -------------------------------------------------------------------
+int vtkDualVisibilityVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // The PET whole on every rank: each rank draws it only inside its CT piece's box (clip planes
+  // at the shared faces), so the two modalities are split alike whatever their grids.
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  for (int i = 0; i < inputVector[1]->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* info = inputVector[1]->GetInformationObject(i);
+    info->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
 int vtkDualVisibilityVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -354,7 +380,22 @@ int vtkDualVisibilityVolumeRepresentation::RequestData(
   if (HasPoints(this->CTCache))
   {
     this->CTCache->GetBounds(this->DataBounds);
-    this->Outline->SetBounds(this->DataBounds);
+    this->CTCache->GetExtent(this->PieceExtent);
+    // The whole CT's extent and bounds: the ROI box and the outline span it, and the piece's
+    // faces inside it are shared with other ranks' pieces.
+    std::copy_n(this->PieceExtent, 6, this->WholeExtent);
+    vtkInformation* info = inputVector[0]->GetInformationObject(0);
+    if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->WholeExtent);
+    }
+    vtkNew<vtkImageData> whole;
+    whole->SetExtent(this->WholeExtent);
+    whole->SetOrigin(this->CTCache->GetOrigin());
+    whole->SetSpacing(this->CTCache->GetSpacing());
+    whole->SetDirectionMatrix(this->CTCache->GetDirectionMatrix());
+    whole->GetBounds(this->WholeBounds);
+    this->Outline->SetBounds(this->WholeBounds);
   }
   this->CTSize = this->CTCache->GetActualMemorySize();
   this->PETSize = this->PETCache->GetActualMemorySize();
@@ -376,6 +417,9 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetPiece(inInfo, this, this->Outline->GetOutputDataObject(0), 0, OutlinePort);
     vtkPVRenderView::SetPiece(inInfo, this, this->PETCache, this->PETSize, PETPort);
     vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, PETPort);
+    // Several ranks: IceT must blend the ranks' images in visibility order; without this key it
+    // composites by depth, and volumes, which write no depth, come out black.
+    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
     // Volumes are sorted by the ranks' own pieces (as ParaView's volume representation).
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
@@ -404,6 +448,14 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
       this->Mapper->RemoveInputConnection(1, 0);
     }
     this->UpdateMapperParameters(ct, pet);
+    if (HasPoints(ct) && HasPoints(pet))
+    {
+      // vtkMultiVolume caches its bounds; computed before its inputs were connected they are
+      // empty, and IceT (several MPI ranks), which asks every prop for its bounds before the
+      // render, then leaves this rank's image out. Recomputed here, with the inputs up to date.
+      this->CTPart->Modified();
+      this->Both->GetBounds();
+    }
   }
   return 1;
 }
@@ -449,7 +501,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
   // A box of zero size (the widget's Scale 0 on an axis, or a flat CT) holds nothing: the
   // mapper gets an empty box (min > max), which counts nothing, not a singular matrix.
   this->Mapper->SetROIEnabled(this->UseROI);
-  if (IsZeroSizeBox(this->DataBounds, this->ROIScale))
+  if (IsZeroSizeBox(this->WholeBounds, this->ROIScale))
   {
     const double empty[6] = { 1.0, 0.0, 1.0, 0.0, 1.0, 0.0 };
     this->Mapper->SetROIBounds(empty);
@@ -458,7 +510,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
   }
   else
   {
-    this->Mapper->SetROIBounds(this->DataBounds);
+    this->Mapper->SetROIBounds(this->WholeBounds);
     vtkNew<vtkTransform> boxToWorld;
     boxToWorld->Translate(this->ROIPosition);
     boxToWorld->RotateZ(this->ROIRotation[2]);
@@ -469,7 +521,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     matrix->DeepCopy(boxToWorld->GetMatrix());
     this->Mapper->SetROIMatrix(matrix);
     // The outline is the same box: the CT's bounds placed by the same matrix.
-    this->ROIOutline->SetBounds(this->DataBounds);
+    this->ROIOutline->SetBounds(this->WholeBounds);
     this->ROIOutlineActor->SetUserMatrix(matrix);
   }
 
@@ -480,6 +532,35 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     {
       this->Mapper->AddClippingPlane(this->ClipPlanes[i]);
     }
+  }
+  this->AddPieceClipPlanes();
+}
+
+void vtkDualVisibilityVolumeRepresentation::AddPieceClipPlanes()
+{
+  if (!this->Mapper->GetDistributedRendering())
+  {
+    return;
+  }
+  // Each face of the piece inside the whole extent is shared with another rank's piece: both
+  // volumes are cut there (the PET, whole on every rank, and the CT's shared layer of points),
+  // so that every point of space is drawn and counted by one rank. Kept side: inside.
+  const double* b = this->DataBounds;
+  for (int face = 0; face < 6; ++face)
+  {
+    const int axis = face / 2;
+    const bool upper = face % 2 == 1;
+    if (this->PieceExtent[face] == this->WholeExtent[face])
+    {
+      continue;
+    }
+    double origin[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    double normal[3] = { 0, 0, 0 };
+    origin[axis] = b[face];
+    normal[axis] = upper ? -1.0 : 1.0;
+    this->PieceFaces[face]->SetOrigin(origin);
+    this->PieceFaces[face]->SetNormal(normal);
+    this->Mapper->AddClippingPlane(this->PieceFaces[face]);
   }
 }
 
@@ -502,6 +583,15 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
   if (!this->GetVisibility())
   {
     this->PublishInvalid(HiddenReason, this->RenderView);
+    return;
+  }
+  if (this->Mapper->GetDistributedRendering() && this->Mapper->GetComputeHistograms())
+  {
+    const std::string problem = this->CountAcrossRanks();
+    if (!problem.empty())
+    {
+      this->PublishInvalid(problem.c_str(), this->RenderView);
+    }
     return;
   }
   if (!this->Mapper->GetComputeHistograms())
@@ -537,6 +627,152 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
   fields->AddArray(note);
   noted->SetFieldData(fields);
   this->Publish(noted, this->RenderView);
+}
+
+std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
+{
+  // Every step is collective: every rank runs it after every render, with or without data.
+  auto* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  vtkRenderer* renderer = this->ObservedRenderer;
+  int size[2] = { 0, 0 };
+  int origin[2];
+  renderer->GetTiledSizeAndOrigin(size, size + 1, origin, origin + 1);
+  const std::size_t pixels = static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]);
+
+  // 1. This rank's piece, its alpha image from the render just drawn (zeros if it drew none),
+  //    and its finite data ranges (automatic histogram ranges span the whole data's).
+  vtkVolume* volume =
+    this->Both->GetVisibility() ? static_cast<vtkVolume*>(this->Both.Get()) : this->CTVolume.Get();
+  const bool drawn = HasPoints(this->CTCache) && volume->GetVisibility();
+  std::vector<float> alpha;
+  int alphaSize[2];
+  if (!drawn || !this->Mapper->GetAlphaImage(alpha, alphaSize) || alphaSize[0] != size[0] ||
+    alphaSize[1] != size[1])
+  {
+    alpha.assign(pixels, 0.0f);
+  }
+  double local[12]; // piece box, then low/high of the CT and the PET, negated lows for MAX
+  std::fill_n(local, 6, 0.0);
+  local[0] = local[2] = local[4] = 1.0; // empty
+  const double inf = std::numeric_limits<double>::infinity();
+  double ranges[4] = { inf, -inf, inf, -inf };
+  if (drawn)
+  {
+    std::copy_n(this->DataBounds, 6, local);
+    for (int port = 0; port < 2; ++port)
+    {
+      vtkImageData* image = port == 0 ? this->CTCache.Get() : this->PETCache.Get();
+      vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+      if (port == 0 && this->GetInputArrayInformation(0) &&
+        this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME()))
+      {
+        scalars = image->GetPointData()->GetArray(
+          this->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME()));
+      }
+      if (scalars && scalars->GetNumberOfTuples() > 0)
+      {
+        scalars->GetFiniteRange(ranges + 2 * port, 0);
+      }
+    }
+  }
+  std::vector<double> boxes(6 * ranks);
+  controller->AllGather(local, boxes.data(), 6);
+  const double lows[2] = { -ranges[0], -ranges[2] };
+  const double highs[2] = { ranges[1], ranges[3] };
+  double wholeLows[2], wholeHighs[2];
+  controller->AllReduce(lows, wholeLows, 2, vtkCommunicator::MAX_OP);
+  controller->AllReduce(highs, wholeHighs, 2, vtkCommunicator::MAX_OP);
+  const double wholeRanges[4] = { -wholeLows[0], wholeHighs[0], -wholeLows[1], wholeHighs[1] };
+
+  // 2. Every rank's alpha image, and the ranks' visibility order for this camera.
+  int sizes[2] = { size[0], size[1] };
+  int smallest[2], largest[2];
+  controller->AllReduce(sizes, smallest, 2, vtkCommunicator::MIN_OP);
+  controller->AllReduce(sizes, largest, 2, vtkCommunicator::MAX_OP);
+  std::string problem;
+  if (smallest[0] != largest[0] || smallest[1] != largest[1])
+  {
+    problem = "the MPI ranks render viewports of different sizes";
+  }
+  std::vector<float> all;
+  if (problem.empty())
+  {
+    all.resize(pixels * ranks);
+    controller->AllGather(alpha.data(), all.data(), static_cast<vtkIdType>(pixels));
+  }
+  std::vector<dualvis::PieceBox> pieces(ranks);
+  std::vector<std::vector<float>> alphas(ranks);
+  for (int r = 0; r < ranks; ++r)
+  {
+    std::copy_n(boxes.data() + 6 * r, 6, pieces[r].begin());
+    if (problem.empty())
+    {
+      alphas[r].assign(all.begin() + r * pixels, all.begin() + (r + 1) * pixels);
+    }
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double eye[3], direction[3];
+  camera->GetPosition(eye);
+  camera->GetDirectionOfProjection(direction);
+  const dualvis::PieceOrderResult order =
+    dualvis::OrderPieces(pieces, eye, direction, camera->GetParallelProjection() != 0);
+  problem = problem.empty() ? order.Problem : problem;
+
+  // 3. The second pass: this rank's samples weighted by T_front of the ranks in front.
+  int valid = 1;
+  std::vector<vtkTypeUInt64> sums;
+  if (problem.empty() && drawn)
+  {
+    const std::vector<float> front =
+      dualvis::FrontTransparency(alphas, order.FrontToBack, rank, pixels);
+    this->Mapper->CountBehind(renderer, volume, front, size, wholeRanges);
+    if (this->Mapper->GetHistogramsValid())
+    {
+      sums = this->Mapper->GetFixedPointSums();
+    }
+    else
+    {
+      valid = 0;
+      problem = this->Mapper->GetInvalidReason();
+    }
+  }
+  else if (problem.empty() && rank == 0)
+  {
+    valid = 0; // the first rank names the bins: it needs a piece
+    problem = "the first MPI rank has no piece of the CT";
+  }
+
+  // 4. One verdict for all ranks (the first invalid rank's reason), then the sum on rank 0.
+  int firstInvalid = valid ? ranks : rank;
+  int anyInvalid = ranks;
+  controller->AllReduce(&firstInvalid, &anyInvalid, 1, vtkCommunicator::MIN_OP);
+  if (anyInvalid < ranks)
+  {
+    char reason[512] = { 0 };
+    if (rank == anyInvalid)
+    {
+      std::strncpy(reason, problem.c_str(), sizeof(reason) - 1);
+    }
+    controller->Broadcast(reason, sizeof(reason), anyInvalid);
+    return std::string("several MPI ranks: rank ") + std::to_string(anyInvalid) + ": " + reason;
+  }
+  // Every rank with a piece counted 2 x bins sums; the others add zeros.
+  vtkIdType words = static_cast<vtkIdType>(sums.size());
+  vtkIdType mostWords = 0;
+  controller->AllReduce(&words, &mostWords, 1, vtkCommunicator::MAX_OP);
+  sums.resize(static_cast<std::size_t>(mostWords), 0);
+  std::vector<vtkTypeUInt64> total(sums.size(), 0);
+  static_assert(sizeof(vtkTypeUInt64) == sizeof(unsigned long long), "64-bit sums");
+  controller->Reduce(reinterpret_cast<const unsigned long long*>(sums.data()),
+    reinterpret_cast<unsigned long long*>(total.data()), mostWords, vtkCommunicator::SUM_OP, 0);
+  if (rank == 0 && !this->Mapper->SetFixedPointSums(total))
+  {
+    return "several MPI ranks: the ranks' histograms could not be added up (bins differ)";
+  }
+  this->Publish(this->Mapper->GetHistogramTable(), this->RenderView);
+  return "";
 }
 
 void vtkDualVisibilityVolumeRepresentation::Publish(vtkTable* table, vtkObject* view)

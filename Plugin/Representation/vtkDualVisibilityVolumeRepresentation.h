@@ -31,8 +31,13 @@
  * - two clip planes (drawing and counting): UseClipPlane1/2, ClipPlane1/2Origin, ...Normal;
  *   the kept side is where the normal points.
  *
- * With several MPI ranks each rank would see only its piece of the rays: the histograms are
- * then not computed and the table says why.
+ * With several MPI ranks (pvserver under mpiexec) each rank draws its piece of the CT (the
+ * source's sub-extent for that rank) with the whole PET, clipped to the piece's box at the faces
+ * it shares with other pieces; IceT composites the images in visibility order. The histograms
+ * are exact there too, in two passes: each rank's render records its alpha image; after the
+ * render the ranks exchange them, each draws its piece again off screen with every sample's
+ * visibility weighted by the transparency of the pieces in front (dualvis/PieceOrder.h), and
+ * the fixed-point sums are added up on the first rank, whose table is published.
  *
  * @sa vtkDualVisibilityVolumeMapper vtkVisibilityHistogramSource
  */
@@ -142,6 +147,7 @@ protected:
   ~vtkDualVisibilityVolumeRepresentation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
@@ -158,6 +164,11 @@ protected:
   void Publish(vtkTable* table, vtkObject* view);
   void PublishInvalid(const char* reason, vtkObject* view);
   void ObserveRenderer(vtkRenderer* renderer);
+  /// Several MPI ranks: the second pass, the exchange and the sum (see the class notes); every
+  /// rank calls it after every render. Returns "" or why the histograms are invalid.
+  std::string CountAcrossRanks();
+  /// Several MPI ranks: the clip planes of the piece's faces shared with other pieces.
+  void AddPieceClipPlanes();
   ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
@@ -181,7 +192,12 @@ protected:
   vtkSmartPointer<vtkImageData> PETCache;
   unsigned long CTSize = 0;
   unsigned long PETSize = 0;
-  double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };
+  double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };  // this rank's CT piece (all of it on one rank)
+  double WholeBounds[6] = { 0, 1, 0, 1, 0, 1 }; // the whole CT's (ROI box, outline)
+  int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  double PETDataRange[2] = { 0, -1 }; // this rank's, for the ranks' common histogram range
+  vtkNew<vtkPlane> PieceFaces[6];     // several ranks: the piece's box at shared faces
   std::string PETArrayName;
   std::string PETIgnoredReason;   // the PET input is not image data
   std::string NoHistogramsReason; // why the mapper does not count here (MPI ranks)

@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
         // DualVisibility, DESIGN.md section 1: visibility = a * (1 - A), added to the bin of
         // this sample's scalar in its modality's histogram; the line after composites A.
+        // g_dvFront: the transparency in front of this rank's piece (1 on a single rank).
         if (dvAccumulate != 0)
         {
-          float dvVisibility = g_srcColor.a * (1.0 - g_fragColor.a);
+          float dvVisibility = g_dvFront * g_srcColor.a * (1.0 - g_fragColor.a);
           uint dvFixed = uint(dvVisibility * dvFixedPointScale + 0.5);
           bool dvCounted = dvFixed > 0u;
           if (dvCounted && dvROIEnabled != 0)

@@ -9,3 +9,4 @@ layout(std430) buffer DualVisibilityHistograms
 };
 
 mat4 g_dvTexToBox; // ray texture coordinates to the ROI cuboid's frame, set once per ray
+float g_dvFront = 1.0; // transparency in front of this piece (several MPI ranks, else 1)
