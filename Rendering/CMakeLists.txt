@@ -15,7 +15,8 @@ set(shaders
   glsl/vtkDualVisibilitySkipExit.glsl
   glsl/vtkDualVisibilityScreenDeclarations.glsl
   glsl/vtkDualVisibilityScreenRayInit.glsl
-  glsl/vtkDualVisibilityScreenExit.glsl)
+  glsl/vtkDualVisibilityScreenExit.glsl
+  glsl/vtkDualVisibilityScreenPiece.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)

@@ -8,6 +8,7 @@
 #include "vtkDualVisibilityRayInit.h"
 #include "vtkDualVisibilityScreenDeclarations.h"
 #include "vtkDualVisibilityScreenExit.h"
+#include "vtkDualVisibilityScreenPiece.h"
 #include "vtkDualVisibilityScreenRayInit.h"
 #include "vtkDualVisibilitySkipDeclarations.h"
 #include "vtkDualVisibilitySkipExit.h"
@@ -109,8 +110,10 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
       property->AddFragmentShaderReplacement(RenderToImageExitTag, false,
         std::string(vtkDualVisibilityScreenExit) + RenderToImageExitTag, false);
     }
-    property->AddFragmentShaderReplacement(
-      CompositingLine, false, std::string(vtkDualVisibilityAccumulate) + CompositingLine, true);
+    property->AddFragmentShaderReplacement(CompositingLine, false,
+      (layout.Distributed ? std::string(vtkDualVisibilityScreenPiece) : std::string()) +
+        vtkDualVisibilityAccumulate + CompositingLine,
+      true);
   }
   if (layout.MultiVolume)
   {
@@ -179,7 +182,8 @@ std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayou
   if (layout.Histograms && layout.Distributed &&
     (source.find("buffer DualVisibilityScreen") == std::string::npos ||
       Count(source, "g_dvFront = g_dvPixel >= 0 ? dvScreen[g_dvPixel]") != 1 ||
-      Count(source, "dvScreen[g_dvPixel] = g_fragColor.a;") != 1))
+      Count(source, "dvScreen[g_dvPixel] = g_fragColor.a;") != 1 ||
+      Count(source, "greaterThanEqual(dvWorld, dvPieceMax)") != inputs))
   {
     return "a hook of several MPI ranks (the screen buffer, VTK's '" + MatricesTag + "' or '" +
       RenderToImageExitTag + "') is not in VTK's ray-cast shader";

@@ -179,6 +179,11 @@ void vtkDualVisibilityVolumeMapper::SetDistributedRendering(bool distributed)
   }
 }
 
+void vtkDualVisibilityVolumeMapper::SetDistributedPieceBox(const double box[6])
+{
+  std::copy_n(box, 6, this->DistributedPieceBox); // a uniform: no shader rebuild, no Modified
+}
+
 bool vtkDualVisibilityVolumeMapper::GetAlphaImage(std::vector<float>& alpha, int size[2])
 {
   Internals& internal = *this->Internal;
@@ -868,6 +873,13 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     ren->GetTiledSizeAndOrigin(screen, screen + 1, origin, origin + 1);
     uniforms->SetUniform2i("dvScreenSize", screen);
     uniforms->SetUniformi("dvScreenMode", counting ? 2 : 1);
+    const double* box = this->DistributedPieceBox;
+    const float pieceMin[3] = { static_cast<float>(std::max(box[0], -1e30)),
+      static_cast<float>(std::max(box[2], -1e30)), static_cast<float>(std::max(box[4], -1e30)) };
+    const float pieceMax[3] = { static_cast<float>(std::min(box[1], 1e30)),
+      static_cast<float>(std::min(box[3], 1e30)), static_cast<float>(std::min(box[5], 1e30)) };
+    uniforms->SetUniform3f("dvPieceMin", pieceMin);
+    uniforms->SetUniform3f("dvPieceMax", pieceMax);
     if (!counting)
     {
       uniforms->SetUniformi("dvAccumulate", 0);

@@ -226,6 +226,9 @@ public:
    */
   void SetDistributedRendering(bool distributed);
   vtkGetMacro(DistributedRendering, bool);
+  /// This rank's piece: the box (xmin, xmax, ...) whose samples it composites and counts, half
+  /// open at the upper faces; an infinite bound where the piece reaches the data's edge.
+  void SetDistributedPieceBox(const double box[6]);
   /// The last render's alpha image (viewport pixels, row by row from the lower left) and its
   /// size; false (and nothing) when the last render did not draw this volume.
   VTK_WRAPEXCLUDE bool GetAlphaImage(std::vector<float>& alpha, int size[2]);
@@ -269,6 +272,7 @@ protected:
   bool ComputeHistograms = true;
   bool EmptySpaceSkipping = true;
   bool DistributedRendering = false;
+  double DistributedPieceBox[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
   /// Bins, ranges, names, ROI enabled and bounds: the rules shared with the CPU reference.
   dualvis::HistogramSettings Settings;
   vtkMatrix4x4* ROIMatrix = nullptr; // box to world; its rules are in Settings

@@ -39,7 +39,7 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
   foreach (script IN ITEMS test_python_import test_plugin_load test_mapper_python
                           test_representation test_state test_client_server test_gui
                           test_sweep test_no_pet test_stale_tables test_render_publishing
-                          test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
+                          test_two_views test_delete_pet test_plugin_twice
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
                           test_roi_outline test_histogram_settings)
     add_test(NAME "pvpython.${script}"
@@ -47,8 +47,16 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")
     set_tests_properties("pvpython.${script}" PROPERTIES ENVIRONMENT "${pv_env}")
   endforeach ()
-  # mpiexec -np 2 pvserver: skipped (125) only where mpiexec cannot start two processes.
-  set_tests_properties(pvpython.test_mpi_ranks PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 300)
+  # mpiexec -np N pvserver (issue 13): the histograms and image of 1, 2 and 3 ranks against a
+  # single process; skipped (125) only where mpiexec cannot start N processes. Oversubscribed
+  # on small machines: generous limits, one at a time.
+  foreach (ranks IN ITEMS 1 2 3)
+    add_test(NAME "pvpython.test_mpi_histograms_${ranks}"
+      COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_histograms.py" ${ranks})
+    set_tests_properties("pvpython.test_mpi_histograms_${ranks}" PROPERTIES
+      ENVIRONMENT "${pv_env}" SKIP_RETURN_CODE 125 TIMEOUT 900 RUN_SERIAL TRUE)
+  endforeach ()
 endif ()
 
 add_subdirectory(Benchmarks)

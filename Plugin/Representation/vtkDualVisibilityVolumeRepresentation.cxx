@@ -533,35 +533,32 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
       this->Mapper->AddClippingPlane(this->ClipPlanes[i]);
     }
   }
-  this->AddPieceClipPlanes();
+  this->SetPieceBox();
 }
 
-void vtkDualVisibilityVolumeRepresentation::AddPieceClipPlanes()
+void vtkDualVisibilityVolumeRepresentation::SetPieceBox()
 {
   if (!this->Mapper->GetDistributedRendering())
   {
     return;
   }
   // Each face of the piece inside the whole extent is shared with another rank's piece: both
-  // volumes are cut there (the PET, whole on every rank, and the CT's shared layer of points),
-  // so that every point of space is drawn and counted by one rank. Kept side: inside.
+  // volumes are composited only on this side of it (the PET, whole on every rank, and the
+  // CT's shared layer of points), so that every sample is drawn and counted by one rank.
   const double* b = this->DataBounds;
+  double box[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
   for (int face = 0; face < 6; ++face)
   {
-    const int axis = face / 2;
-    const bool upper = face % 2 == 1;
     if (this->PieceExtent[face] == this->WholeExtent[face])
     {
       continue;
     }
-    double origin[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-    double normal[3] = { 0, 0, 0 };
-    origin[axis] = b[face];
-    normal[axis] = upper ? -1.0 : 1.0;
-    this->PieceFaces[face]->SetOrigin(origin);
-    this->PieceFaces[face]->SetNormal(normal);
-    this->Mapper->AddClippingPlane(this->PieceFaces[face]);
+    box[face] = b[face];
   }
+  // Not as clip planes: VTK would start the rays of the pieces behind on the plane, off the
+  // steps one process takes (and end them up to a step past it); the box test per sample
+  // keeps every sample where one process has it.
+  this->Mapper->SetDistributedPieceBox(box);
 }
 
 void vtkDualVisibilityVolumeRepresentation::HistogramsCounted()

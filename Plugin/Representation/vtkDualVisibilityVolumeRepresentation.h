@@ -32,12 +32,13 @@
  *   the kept side is where the normal points.
  *
  * With several MPI ranks (pvserver under mpiexec) each rank draws its piece of the CT (the
- * source's sub-extent for that rank) with the whole PET, clipped to the piece's box at the faces
- * it shares with other pieces; IceT composites the images in visibility order. The histograms
- * are exact there too, in two passes: each rank's render records its alpha image; after the
- * render the ranks exchange them, each draws its piece again off screen with every sample's
- * visibility weighted by the transparency of the pieces in front (dualvis/PieceOrder.h), and
- * the fixed-point sums are added up on the first rank, whose table is published.
+ * source's sub-extent for that rank) with the whole PET, both composited only inside the piece's
+ * box (half open at the faces it shares with other pieces); IceT composites the images in
+ * visibility order. The histograms are exact there too, in two passes: each rank's render records
+ * its alpha image; after the render the ranks exchange them, each draws its piece again off screen
+ * with every sample's visibility weighted by the transparency of the pieces in front
+ * (dualvis/PieceOrder.h), and the fixed-point sums are added up on the first rank, whose table is
+ * published.
  *
  * @sa vtkDualVisibilityVolumeMapper vtkVisibilityHistogramSource
  */
@@ -167,8 +168,8 @@ protected:
   /// Several MPI ranks: the second pass, the exchange and the sum (see the class notes); every
   /// rank calls it after every render. Returns "" or why the histograms are invalid.
   std::string CountAcrossRanks();
-  /// Several MPI ranks: the clip planes of the piece's faces shared with other pieces.
-  void AddPieceClipPlanes();
+  /// Several MPI ranks: the piece's box, half open at the faces shared with other pieces.
+  void SetPieceBox();
   ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
@@ -197,7 +198,6 @@ protected:
   int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double PETDataRange[2] = { 0, -1 }; // this rank's, for the ranks' common histogram range
-  vtkNew<vtkPlane> PieceFaces[6];     // several ranks: the piece's box at shared faces
   std::string PETArrayName;
   std::string PETIgnoredReason;   // the PET input is not image data
   std::string NoHistogramsReason; // why the mapper does not count here (MPI ranks)

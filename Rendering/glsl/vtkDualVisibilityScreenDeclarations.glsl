@@ -9,3 +9,4 @@ layout(std430, binding = 2) buffer DualVisibilityScreen
   float dvScreen[];
 };
 int g_dvPixel = -1; // this ray's pixel in dvScreen, -1 outside the viewport
+mat4 g_dvTexToWorld; // ray texture coordinates to world, for the piece's box

@@ -5,6 +5,7 @@
     ivec2 dvXY = ivec2(floor(gl_FragCoord.xy - in_windowLowerLeftCorner));
     g_dvPixel = all(greaterThanEqual(dvXY, ivec2(0))) && all(lessThan(dvXY, dvScreenSize))
       ? dvXY.x + dvScreenSize.x * dvXY.y : -1;
+    g_dvTexToWorld = in_volumeMatrix[0] * in_textureDatasetMatrix[0] * inverse(in_cellToPoint[0]);
     if (dvScreenMode == 2)
     {
       g_dvFront = g_dvPixel >= 0 ? dvScreen[g_dvPixel] : 0.0;

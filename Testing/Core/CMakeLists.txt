@@ -6,6 +6,7 @@ add_executable(DualVisibilityCoreTests
   TestCoreIsVTKFree.cxx
   TestEmptySpace.cxx
   TestHistogramSettings.cxx
+  TestPieceOrder.cxx
   TestSeriesGeometry.cxx
   TestSUV.cxx
   TestTrilinearSampler.cxx

@@ -1,0 +1,172 @@
+"""Visibility histograms under `mpiexec -np N pvserver` (issue 13), N given as the argument
+(1, 2, 3; loopback, oversubscribed): the phantom is split across the ranks (its CT in
+sub-extents, the PET whole on each), and the histograms and the image must equal those of a
+single process (a builtin session of pvpython, run first by this test): totals within 0.5 %,
+the L1 distance of the normalised columns within 0.01, the image within the baselines'
+threshold. Scenes: a camera across the split axis (front, the split is along z) and one along
+it (from above the head, where every rank's piece lies in front of another's on the same
+pixels, so T_front matters), each also with an ROI cuboid and a clip plane; and a CT source
+that does not split (a programmable source that ignores piece requests: the first rank holds
+it all), from above. Also: a fetch without a render must neither hang nor fail (the hang of
+issue 8: the source's ranks once disagreed on whether to execute).
+
+The server and the clients are started and stopped here (dualvis_mpi); exit code 125 only
+where mpiexec cannot start N processes."""
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dualvis_mpi  # noqa: E402
+
+OUTPUT = os.environ.get("DUALVISIBILITY_TEST_OUTPUT", "/tmp")
+TOTAL_TOLERANCE = 0.005
+L1_TOLERANCE = 0.01
+IMAGE_THRESHOLD = 10.0
+
+# A CT the programmable source makes whole on every rank, whatever piece is asked for.
+NON_SPLIT_INFORMATION = """
+from paraview import util
+util.SetOutputWholeExtent(self, [0, 63, 0, 39, 0, 115])
+"""
+NON_SPLIT_SCRIPT = """
+from dualvisibility import vtkPETCTPhantomSource
+source = vtkPETCTPhantomSource()
+source.SetCTDimensions(64, 40, 116)
+source.SetCTSpacing(8, 8, 8)
+source.SetPETDimensions(32, 20, 58)
+source.SetPETSpacing(16, 16, 16)
+source.Update()
+self.GetOutput().ShallowCopy(source.GetOutputDataObject(0))
+"""
+
+
+def top_camera(view):
+    """Looking down the body's z axis, the axis the extent translator splits the phantom along."""
+    view.CameraPosition = [0, 0, 2400]
+    view.CameraFocalPoint = [0, 0, 458]
+    view.CameraViewUp = [0, 1, 0]
+    view.CameraViewAngle = 30
+    view.CameraParallelProjection = 0
+
+
+def client(tag):
+    from paraview import simple
+    from dualvisibility import pv
+    import dualvis_pvtest as t
+
+    if "--port" in sys.argv:
+        simple.Connect("127.0.0.1", dualvis_mpi.port_argument())
+    ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    print("CLIENT connected: %d rank(s)" % ranks, flush=True)
+    results = {"ranks": ranks}
+
+    def take(name, display, view):
+        print("CLIENT rendering " + name, flush=True)
+        table = pv.histogram_table(display, view)
+        results[name] = {"reason": t.reason_of(table), "columns": pv.table_columns(table),
+                         "image": t.screenshot(view, "mpi_%s_%s" % (tag, name))}
+
+    phantom, view, display = t.phantom_scene()
+    t.front_camera(view)
+    take("front", display, view)
+    top_camera(view)
+    take("top", display, view)
+    pv.set_roi_box(display, centre=[20, 0, 620], size=[300, 260, 420])
+    pv.set_clip_plane(display, 1, [0, 0, 250], [0, 0.3, 1])
+    t.front_camera(view)
+    take("front_roi_clip", display, view)
+    top_camera(view)
+    take("top_roi_clip", display, view)
+    print("CLIENT fetching without a render", flush=True)
+    table = pv.fetch_table(pv.histogram_source(display, view))
+    results["fetch_without_render"] = {"reason": t.reason_of(table),
+                                       "rows": table.GetNumberOfRows()}
+    simple.Delete(display)
+
+    ct = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
+                                   ScriptRequestInformation=NON_SPLIT_INFORMATION,
+                                   Script=NON_SPLIT_SCRIPT)
+    pet = simple.OutputPort(phantom, 1)
+    whole = pv.show_pair(ct, pet, view, ct_array="HU", colour_bars=False)
+    top_camera(view)
+    take("non_split_top", whole, view)
+    with open(os.path.join(OUTPUT, "mpi_%s.json" % tag), "w") as f:
+        json.dump(results, f)
+    if "--port" in sys.argv:
+        simple.Disconnect()
+    print("CLIENT done", flush=True)
+    # The builtin client's teardown fails with GLXBadContext (X_GLXMakeCurrent) after all of the
+    # above has run and been written; not investigated (see the issue 13 note). Leave at once.
+    sys.stdout.flush()
+    os._exit(0)
+
+
+def compare(single, many, ranks):
+    import dualvis_pvtest as t
+    check = t.check
+    check(many["ranks"] == ranks, "the server has %d ranks, not %d" % (many["ranks"], ranks))
+    for name, want in single.items():
+        if name == "ranks":
+            continue
+        got = many.get(name)
+        if not check(got is not None, "%s: not rendered on %d ranks" % (name, ranks)):
+            continue
+        if name == "fetch_without_render":
+            check(got["reason"] == "" and got["rows"] > 0,
+                  "%s: %d rows, InvalidReason %r" % (name, got["rows"], got["reason"]))
+            continue
+        check(want["reason"] == "", "%s: single process invalid: %r" % (name, want["reason"]))
+        if not check(got["reason"] == "", "%s on %d ranks invalid: %r" % (name, ranks,
+                                                                         got["reason"])):
+            continue
+        for modality in ("CT", "PET"):
+            a = want["columns"][modality + " visibility"]
+            b = got["columns"][modality + " visibility"]
+            fa = want["columns"][modality + " visibility fraction"]
+            fb = got["columns"][modality + " visibility fraction"]
+            total_a, total_b = sum(a), sum(b)
+            l1 = sum(abs(x - y) for x, y in zip(fa, fb))
+            print("%s %s: total %.4f (1 process) %.4f (%d ranks), L1 %.5f"
+                  % (name, modality, total_a, total_b, ranks, l1))
+            check(total_a > 0, "%s: no %s visibility at all" % (name, modality))
+            check(abs(total_b - total_a) <= TOTAL_TOLERANCE * total_a,
+                  "%s: %s total %g on %d ranks vs %g" % (name, modality, total_b, ranks, total_a))
+            check(l1 <= L1_TOLERANCE, "%s: %s L1 %g" % (name, modality, l1))
+        error = t.image_difference(want["image"], got["image"])
+        print("%s: image difference %.3f (threshold %g)" % (name, error, IMAGE_THRESHOLD))
+        check(error <= IMAGE_THRESHOLD, "%s: the image on %d ranks differs by %g"
+              % (name, ranks, error))
+        check(t.lit_pixels(got["image"]) > 1000, "%s: the image on %d ranks is (nearly) black"
+              % (name, ranks))
+
+
+if "--client" in sys.argv:
+    client(sys.argv[sys.argv.index("--client") + 1])
+    sys.exit(0)
+
+ranks = int(sys.argv[1])
+dualvis_mpi.skip_unless_mpi(ranks)
+pvpython = [__import__("shutil").which("pvpython") or "pvpython", "--force-offscreen-rendering"]
+single = subprocess.run(pvpython + [os.path.abspath(__file__), "--client", "single%d" % ranks],
+                        capture_output=True, text=True, timeout=240)
+print(single.stdout[-3000:] + single.stderr[-3000:])
+if single.returncode != 0:
+    print("FAILED: the single-process client failed (exit code %d)" % single.returncode)
+    sys.exit(1)
+failed, out, said = dualvis_mpi.run_client(
+    ranks, [os.path.abspath(__file__), "--client", "ranks%d" % ranks], limit_s=400)
+print(out[-6000:])
+print("pvserver said:\n" + said[-3000:])
+if failed:
+    print("FAILED: " + failed)
+    sys.exit(1)
+import dualvis_pvtest  # noqa: E402  (after the clients: it imports paraview.simple)
+with open(os.path.join(OUTPUT, "mpi_single%d.json" % ranks)) as f:
+    single_results = json.load(f)
+with open(os.path.join(OUTPUT, "mpi_ranks%d.json" % ranks)) as f:
+    many_results = json.load(f)
+compare(single_results, many_results, ranks)
+dualvis_pvtest.finish("test_mpi_histograms (%d ranks)" % ranks)
