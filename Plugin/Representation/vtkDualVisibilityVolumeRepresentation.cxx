@@ -593,10 +593,8 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
   }
   if (!this->Mapper->GetComputeHistograms())
   {
-    this->PublishInvalid(this->NoHistogramsReason.empty()
-        ? "histograms are turned off (the mapper's ComputeHistograms)"
-        : this->NoHistogramsReason.c_str(),
-      this->RenderView);
+    this->PublishInvalid(
+      "histograms are turned off (the mapper's ComputeHistograms)", this->RenderView);
     return;
   }
   if (!this->Counted)
@@ -848,7 +846,6 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PETArrayName: " << this->PETArrayName << "\n";
   os << indent << "PETIgnoredReason: " << this->PETIgnoredReason << "\n";
-  os << indent << "NoHistogramsReason: " << this->NoHistogramsReason << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "UseROI: " << this->UseROI << "\n";
   os << indent << "ROIPosition: " << this->ROIPosition[0] << " " << this->ROIPosition[1] << " "

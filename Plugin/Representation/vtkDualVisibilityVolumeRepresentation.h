@@ -199,8 +199,7 @@ protected:
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double PETDataRange[2] = { 0, -1 }; // this rank's, for the ranks' common histogram range
   std::string PETArrayName;
-  std::string PETIgnoredReason;   // the PET input is not image data
-  std::string NoHistogramsReason; // why the mapper does not count here (MPI ranks)
+  std::string PETIgnoredReason; // the PET input is not image data
 
   vtkWeakPointer<vtkPVRenderView> RenderView;
   vtkWeakPointer<vtkRenderer> ObservedRenderer;

@@ -1,8 +1,7 @@
 """pvpython: the table is published after every render, also when the mapper does not count
 (and so fires no HistogramsUpdatedEvent): with the mapper's ComputeHistograms turned off from
-Python the source says so instead of serving the last table (with several MPI ranks, where
-the representation turns it off, the reason names the ranks: test_mpi_ranks); turned on
-again, the histograms match the CPU reference."""
+Python the source says so instead of serving the last table; turned on again, the histograms
+match the CPU reference."""
 from dualvisibility import pv
 import dualvis_pvtest as t
 
