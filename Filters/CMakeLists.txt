@@ -3,10 +3,12 @@
 set(classes
   vtkDualVisibilityHistogramFilter
   vtkPETCTPhantomSource
-  vtkPETCTTransferFunctionPresets)
+  vtkPETCTTransferFunctionPresets
+  vtkUptakeStatisticsFilter)
 
 set(sources
   dualvisHistogramTable.cxx
+  dualvisLabelMapInput.cxx
   dualvisTransferFunctionCheck.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
@@ -14,6 +16,7 @@ set(nowrap_headers
   dualvisHistogramTable.h
   dualvisTransferFunctionCheck.h
   dualvisImageGrid.h
+  dualvisLabelMapInput.h
   dualvisParallel.h
   dualvisPipeline.h)
 

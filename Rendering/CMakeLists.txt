@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
-  vtkDualVisibilityVolumeMapper)
+  vtkDualVisibilityVolumeMapper
+  vtkVisibilityTransferFunctionOptimizer)
 
 # GLSL lives in .glsl files, turned into C strings at build time.
 set(shaders
@@ -9,6 +10,9 @@ set(shaders
   glsl/vtkDualVisibilityPointBounds.glsl
   glsl/vtkDualVisibilityRayInit.glsl
   glsl/vtkDualVisibilityAccumulate.glsl
+  glsl/vtkDualVisibilityLabelDeclarations.glsl
+  glsl/vtkDualVisibilityLabelRayInit.glsl
+  glsl/vtkDualVisibilityLabelSlot.glsl
   glsl/vtkDualVisibilitySkipDeclarations.glsl
   glsl/vtkDualVisibilitySkipRayInit.glsl
   glsl/vtkDualVisibilitySkipStep.glsl
@@ -33,12 +37,14 @@ vtk_module_add_module(DualVisibility::Rendering
   SOURCES         ${shader_sources}
                   dualvisEmptySpace.cxx
                   dualvisHistogramBuffer.cxx
+                  dualvisLabelTexture.cxx
                   dualvisLevelOfDetail.cxx
                   dualvisScreenBuffer.cxx
                   dualvisShaderHooks.cxx
   PRIVATE_HEADERS ${shader_headers}
                   dualvisEmptySpace.h
                   dualvisHistogramBuffer.h
+                  dualvisLabelTexture.h
                   dualvisLevelOfDetail.h
                   dualvisScreenBuffer.h
                   dualvisShaderHooks.h)

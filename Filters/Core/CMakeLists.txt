@@ -11,23 +11,33 @@
 set(_vtk_module_no_namespace_abi_mangling ON)
 
 set(sources
+  dualvis/ContourRasterizer.cxx
+  dualvis/ContourStack.cxx
   dualvis/EmptySpace.cxx
   dualvis/ImageGrid.cxx
   dualvis/PieceOrder.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
+  dualvis/TransferFunctionOptimizer.cxx
+  dualvis/UptakeStatistics.cxx
   dualvis/VisibilityRayCaster.cxx)
 
 set(headers
+  dualvis/ContourRasterizer.h
+  dualvis/ContourStack.h
   dualvis/DICOMSliceHeader.h
   dualvis/EmptySpace.h
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
+  dualvis/LabelMap.h
   dualvis/PieceOrder.h
   dualvis/SeriesGeometry.h
+  dualvis/StructureContours.h
   dualvis/SUV.h
+  dualvis/TransferFunctionOptimizer.h
   dualvis/TransferFunctionTable.h
   dualvis/TrilinearSampler.h
+  dualvis/UptakeStatistics.h
   dualvis/VisibilityMath.h
   dualvis/VisibilityRayCaster.h)
 

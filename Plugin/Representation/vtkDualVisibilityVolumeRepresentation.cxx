@@ -42,16 +42,19 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkDualVisibilityVolumeRepresentation);
 
 namespace
 {
-// Data delivery ports of vtkPVRenderView: 0 CT, 1 outline (as ParaView's volume), 2 PET.
+// Data delivery ports of vtkPVRenderView: 0 CT, 1 outline (as ParaView's volume), 2 PET,
+// 3 label map.
 constexpr int CTPort = 0;
 constexpr int OutlinePort = 1;
 constexpr int PETPort = 2;
+constexpr int LabelPort = 3;
 
 const char* const HiddenReason = "the display is hidden (or shows another representation)";
 
@@ -66,6 +69,44 @@ bool IsZeroSizeBox(const double bounds[6], const double scale[3])
   for (int axis = 0; axis < 3; ++axis)
   {
     if ((bounds[2 * axis + 1] - bounds[2 * axis]) * scale[axis] == 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether the box @a bounds placed by @a boxToWorld lies wholly outside the camera's view
+// frustum: all eight corners behind one of its six planes (normals point inward). A box that
+// only grazes a frustum corner may pass as "in view"; one reported outside is outside.
+bool IsBoxOutsideFrustum(
+  const double bounds[6], vtkMatrix4x4* boxToWorld, vtkCamera* camera, double aspect)
+{
+  double planes[24];
+  camera->GetFrustumPlanes(aspect, planes);
+  double corners[8][3];
+  for (int i = 0; i < 8; ++i)
+  {
+    const double corner[4] = { bounds[i & 1], bounds[2 + ((i >> 1) & 1)],
+      bounds[4 + ((i >> 2) & 1)], 1.0 };
+    double world[4];
+    boxToWorld->MultiplyPoint(corner, world);
+    for (int a = 0; a < 3; ++a)
+    {
+      corners[i][a] = world[3] != 0.0 ? world[a] / world[3] : world[a];
+    }
+  }
+  for (int p = 0; p < 6; ++p)
+  {
+    const double* plane = planes + 4 * p;
+    bool allOutside = true;
+    for (int i = 0; i < 8 && allOutside; ++i)
+    {
+      allOutside =
+        plane[0] * corners[i][0] + plane[1] * corners[i][1] + plane[2] * corners[i][2] + plane[3] <
+        0.0;
+    }
+    if (allOutside)
     {
       return true;
     }
@@ -95,7 +136,7 @@ bool IsReplicatedPiece(vtkInformationVector* inputs, vtkImageData* image)
 
 vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3); // CT, PET, label map
   vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty);
   vtkPETCTTransferFunctionPresets::ApplyPET(this->PETPresetProperty);
   // The preset's functions, not a deep copy (which would add a gradient opacity function and
@@ -331,14 +372,18 @@ int vtkDualVisibilityVolumeRepresentation::RequestUpdateExtent(
     return 0;
   }
   // The PET whole on every rank: each rank draws it only inside its CT piece's box (clip planes
-  // at the shared faces), so the two modalities are split alike whatever their grids.
+  // at the shared faces), so the two modalities are split alike whatever their grids. The label
+  // map too: a rank's samples look their label up by world position, wherever it lies.
   using SDDP = vtkStreamingDemandDrivenPipeline;
-  for (int i = 0; i < inputVector[1]->GetNumberOfInformationObjects(); ++i)
+  for (int port : { 1, 2 })
   {
-    vtkInformation* info = inputVector[1]->GetInformationObject(i);
-    info->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
-    info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
-    info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* info = inputVector[port]->GetInformationObject(i);
+      info->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+      info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+      info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
   }
   return 1;
 }
@@ -376,6 +421,24 @@ int vtkDualVisibilityVolumeRepresentation::RequestData(
       }
     }
   }
+  this->LabelCache = vtkSmartPointer<vtkImageData>::New();
+  this->LabelMapIgnoredReason.clear();
+  if (inputVector[2]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkDataObject* data = vtkDataObject::GetData(inputVector[2], 0);
+    auto* labels = vtkImageData::SafeDownCast(data);
+    if (data && !labels)
+    {
+      this->LabelMapIgnoredReason = std::string("the label map input is a ") +
+        data->GetClassName() + ", not image data: it is ignored";
+      vtkWarningMacro(<< this->LabelMapIgnoredReason);
+    }
+    if (labels && !IsReplicatedPiece(inputVector[2], labels))
+    {
+      this->LabelCache->ShallowCopy(labels);
+    }
+  }
+  this->LabelSize = this->LabelCache->GetActualMemorySize();
   vtkMath::UninitializeBounds(this->DataBounds); // a rank without data has no bounds
   if (HasPoints(this->CTCache))
   {
@@ -420,6 +483,8 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
     // Several ranks: IceT must blend the ranks' images in visibility order; without this key it
     // composites by depth, and volumes, which write no depth, come out black.
     outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+    vtkPVRenderView::SetPiece(inInfo, this, this->LabelCache, this->LabelSize, LabelPort);
+    vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(inInfo, this, false, false, LabelPort);
     // Volumes are sorted by the ranks' own pieces (as ParaView's volume representation).
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, this->DataBounds);
@@ -447,7 +512,10 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
       // and refuse to draw the CT alone ("Input is nullptr but is required").
       this->Mapper->RemoveInputConnection(1, 0);
     }
-    this->UpdateMapperParameters(ct, pet);
+    vtkAlgorithmOutput* labelProducer = vtkPVRenderView::GetPieceProducer(inInfo, this, LabelPort);
+    labelProducer->GetProducer()->Update();
+    auto* labels = vtkImageData::SafeDownCast(labelProducer->GetProducer()->GetOutputDataObject(0));
+    this->UpdateMapperParameters(ct, pet, labels);
     if (HasPoints(ct) && HasPoints(pet))
     {
       // vtkMultiVolume caches its bounds; computed before its inputs were connected they are
@@ -460,9 +528,21 @@ int vtkDualVisibilityVolumeRepresentation::ProcessViewRequest(
   return 1;
 }
 
-void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
-  vtkImageData* ct, vtkImageData* pet)
+void vtkDualVisibilityVolumeRepresentation::AddCountedLabel(int label)
 {
+  this->Mapper->AddCountedLabel(label);
+}
+
+void vtkDualVisibilityVolumeRepresentation::RemoveAllCountedLabels()
+{
+  this->Mapper->RemoveAllCountedLabels();
+}
+
+void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
+  vtkImageData* ct, vtkImageData* pet, vtkImageData* labels)
+{
+  // The label map is not drawn: the mapper only reads it for counting.
+  this->Mapper->SetLabelMap(HasPoints(labels) ? labels : nullptr);
   const bool haveCT = HasPoints(ct);
   const bool havePET = haveCT && HasPoints(pet);
   this->CTVolume->SetVisibility(this->GetVisibility() && haveCT && !havePET);
@@ -506,6 +586,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     const double empty[6] = { 1.0, 0.0, 1.0, 0.0, 1.0, 0.0 };
     this->Mapper->SetROIBounds(empty);
     this->Mapper->SetROIMatrix(nullptr);
+    this->ROIBoxToWorld->Identity();
     this->ROIOutlineActor->SetVisibility(false);
   }
   else
@@ -520,6 +601,7 @@ void vtkDualVisibilityVolumeRepresentation::UpdateMapperParameters(
     vtkNew<vtkMatrix4x4> matrix;
     matrix->DeepCopy(boxToWorld->GetMatrix());
     this->Mapper->SetROIMatrix(matrix);
+    this->ROIBoxToWorld->DeepCopy(matrix);
     // The outline is the same box: the CT's bounds placed by the same matrix.
     this->ROIOutline->SetBounds(this->WholeBounds);
     this->ROIOutlineActor->SetUserMatrix(matrix);
@@ -606,20 +688,36 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
     return;
   }
   vtkTable* table = this->Mapper->GetHistogramTable();
-  if (this->PETIgnoredReason.empty())
+  const std::string outside = this->ROIOutsideViewNote();
+  if (this->PETIgnoredReason.empty() && this->LabelMapIgnoredReason.empty() && outside.empty())
   {
     this->Publish(table, this->RenderView);
     return;
   }
-  // The note goes on a copy's own field data, not on the mapper's table.
+  // Notes go on a copy's own field data, not on the mapper's table.
   vtkNew<vtkTable> noted;
   noted->ShallowCopy(table);
   vtkNew<vtkFieldData> fields;
   fields->ShallowCopy(table->GetFieldData());
-  vtkNew<vtkStringArray> note;
-  note->SetName("PETIgnoredReason");
-  note->InsertNextValue(this->PETIgnoredReason);
-  fields->AddArray(note);
+  auto addNote = [&fields](const char* name, const std::string& text)
+  {
+    vtkNew<vtkStringArray> note;
+    note->SetName(name);
+    note->InsertNextValue(text);
+    fields->AddArray(note);
+  };
+  if (!this->PETIgnoredReason.empty())
+  {
+    addNote("PETIgnoredReason", this->PETIgnoredReason);
+  }
+  if (!this->LabelMapIgnoredReason.empty())
+  {
+    addNote("LabelMapIgnoredReason", this->LabelMapIgnoredReason);
+  }
+  if (!outside.empty())
+  {
+    addNote("ROIOutsideView", outside);
+  }
   noted->SetFieldData(fields);
   this->Publish(noted, this->RenderView);
 }
@@ -770,6 +868,28 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
   return "";
 }
 
+std::string vtkDualVisibilityVolumeRepresentation::ROIOutsideViewNote()
+{
+  vtkRenderer* renderer = this->ObservedRenderer;
+  const bool outside = this->UseROI && renderer && renderer->GetActiveCamera() &&
+    !IsZeroSizeBox(this->WholeBounds, this->ROIScale) &&
+    IsBoxOutsideFrustum(this->WholeBounds, this->ROIBoxToWorld, renderer->GetActiveCamera(),
+      renderer->GetTiledAspectRatio());
+  if (outside != this->ROIWasOutsideView)
+  {
+    // Once per change, not per render: the table's note says it every time.
+    this->ROIWasOutsideView = outside;
+    if (outside)
+    {
+      vtkWarningMacro("The ROI box lies outside the view (behind the camera or off screen): "
+                      "nothing in it can be seen, so the histograms count 0 there.");
+    }
+  }
+  return outside ? "the ROI box lies outside the view (behind the camera or off screen): "
+                   "nothing in it is seen, so its histograms are 0"
+                 : std::string();
+}
+
 void vtkDualVisibilityVolumeRepresentation::Publish(vtkTable* table, vtkObject* view)
 {
   vtkAlgorithmOutput* ct =
@@ -846,6 +966,7 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PETArrayName: " << this->PETArrayName << "\n";
   os << indent << "PETIgnoredReason: " << this->PETIgnoredReason << "\n";
+  os << indent << "LabelMapIgnoredReason: " << this->LabelMapIgnoredReason << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "UseROI: " << this->UseROI << "\n";
   os << indent << "ROIPosition: " << this->ROIPosition[0] << " " << this->ROIPosition[1] << " "
@@ -858,5 +979,6 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
   {
     os << indent << "UseClipPlane" << i + 1 << ": " << this->UseClipPlanes[i] << "\n";
   }
+  os << indent << "ROIWasOutsideView: " << this->ROIWasOutsideView << "\n";
   os << indent << "Mapper: " << this->Mapper << "\n";
 }

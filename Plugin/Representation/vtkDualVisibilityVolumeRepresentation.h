@@ -29,7 +29,15 @@
  *   ParaView's box widget does), ROIScale; the box is the CT's bounds, scaled, rotated and
  *   moved by these;
  * - two clip planes (drawing and counting): UseClipPlane1/2, ClipPlane1/2Origin, ...Normal;
- *   the kept side is where the normal points.
+ *   the kept side is where the normal points;
+ * - label map (issue 11): input 2 (optional, image data with one integer label per point;
+ *   not drawn) goes to the mapper's SetLabelMap; CountedLabels (AddCountedLabel /
+ *   RemoveAllCountedLabels) to its counted labels. A label map that is not image data is
+ *   ignored, and the table's field data "LabelMapIgnoredReason" says so.
+ *
+ * An ROI box that lies wholly outside the camera's view frustum (behind the camera, off
+ * screen) counts 0, rightly: the table's field data "ROIOutsideView" then says so, and a
+ * warning is given when the box leaves the view.
  *
  * With several MPI ranks (pvserver under mpiexec) each rank draws its piece of the CT (the
  * source's sub-extent for that rank) with the whole PET, both composited only inside the piece's
@@ -46,6 +54,7 @@
 #define vtkDualVisibilityVolumeRepresentation_h
 
 #include "DualVisibilityRepresentationModule.h"
+#include "vtkMatrix4x4.h" // for vtkNew
 #include "vtkNew.h"
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h"
@@ -57,6 +66,7 @@ class vtkActor;
 class vtkColorTransferFunction;
 class vtkDualVisibilityVolumeMapper;
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkMultiVolume;
 class vtkOutlineSource;
 class vtkPiecewiseFunction;
@@ -136,6 +146,12 @@ public:
   void SetClipPlane2Normal(double x, double y, double z);
   ///@}
 
+  ///@{
+  /// Forwarded to the mapper: the labels whose samples the whole histograms count (none: all).
+  void AddCountedLabel(int label);
+  void RemoveAllCountedLabels();
+  ///@}
+
   /// The mapper, for scripts that want more than the properties expose.
   vtkDualVisibilityVolumeMapper* GetMapper();
   /// The mapper's histograms of its last render (see the class notes for what is published).
@@ -153,7 +169,7 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-  void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet);
+  void UpdateMapperParameters(vtkImageData* ct, vtkImageData* pet, vtkImageData* labels);
   void SetHistogramRange(int port, double low, double high);
 
   ///@{
@@ -170,6 +186,9 @@ protected:
   std::string CountAcrossRanks();
   /// Several MPI ranks: the piece's box, half open at the faces shared with other pieces.
   void SetPieceBox();
+  /// The "ROIOutsideView" note of the table: empty unless the ROI is used and its box lies
+  /// wholly outside the camera's view frustum (a warning the first time it does).
+  std::string ROIOutsideViewNote();
   ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
@@ -191,6 +210,7 @@ protected:
 
   vtkSmartPointer<vtkImageData> CTCache;
   vtkSmartPointer<vtkImageData> PETCache;
+  vtkSmartPointer<vtkImageData> LabelCache;
   unsigned long CTSize = 0;
   unsigned long PETSize = 0;
   double DataBounds[6] = { 0, 1, 0, 1, 0, 1 };  // this rank's CT piece (all of it on one rank)
@@ -198,6 +218,8 @@ protected:
   int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double PETDataRange[2] = { 0, -1 }; // this rank's, for the ranks' common histogram range
+  unsigned long LabelSize = 0;
+  std::string LabelMapIgnoredReason; // the label map input is not image data
   std::string PETArrayName;
   std::string PETIgnoredReason; // the PET input is not image data
 
@@ -213,6 +235,8 @@ protected:
   double ROIRotation[3] = { 0, 0, 0 };
   double ROIScale[3] = { 1, 1, 1 };
   bool ShowROIOutline = false;
+  vtkNew<vtkMatrix4x4> ROIBoxToWorld; // the ROI box's placement, as the mapper got it
+  bool ROIWasOutsideView = false;
 
 private:
   vtkDualVisibilityVolumeRepresentation(const vtkDualVisibilityVolumeRepresentation&) = delete;

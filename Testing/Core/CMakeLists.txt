@@ -3,13 +3,17 @@
 # Tests of DualVisibility::Core (Core.*). The executable links the core and GoogleTest only:
 # that it builds (and TestCoreIsVTKFree.cxx's include check) shows the core needs no VTK.
 add_executable(DualVisibilityCoreTests
+  TestContourRasterizer.cxx
   TestCoreIsVTKFree.cxx
   TestEmptySpace.cxx
   TestHistogramSettings.cxx
+  TestLabelMap.cxx
   TestPieceOrder.cxx
   TestSeriesGeometry.cxx
   TestSUV.cxx
+  TestTransferFunctionOptimizer.cxx
   TestTrilinearSampler.cxx
+  TestUptakeStatistics.cxx
   TestVisibilityMath.cxx
   TestVisibilityRayCaster.cxx)
 target_link_libraries(DualVisibilityCoreTests PRIVATE
