@@ -16,7 +16,11 @@ set(shaders
   glsl/vtkDualVisibilitySkipDeclarations.glsl
   glsl/vtkDualVisibilitySkipRayInit.glsl
   glsl/vtkDualVisibilitySkipStep.glsl
-  glsl/vtkDualVisibilitySkipExit.glsl)
+  glsl/vtkDualVisibilitySkipExit.glsl
+  glsl/vtkDualVisibilityScreenDeclarations.glsl
+  glsl/vtkDualVisibilityScreenRayInit.glsl
+  glsl/vtkDualVisibilityScreenExit.glsl
+  glsl/vtkDualVisibilityScreenPiece.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shaders)
@@ -35,12 +39,14 @@ vtk_module_add_module(DualVisibility::Rendering
                   dualvisHistogramBuffer.cxx
                   dualvisLabelTexture.cxx
                   dualvisLevelOfDetail.cxx
+                  dualvisScreenBuffer.cxx
                   dualvisShaderHooks.cxx
   PRIVATE_HEADERS ${shader_headers}
                   dualvisEmptySpace.h
                   dualvisHistogramBuffer.h
                   dualvisLabelTexture.h
                   dualvisLevelOfDetail.h
+                  dualvisScreenBuffer.h
                   dualvisShaderHooks.h)
 vtk_module_compile_options(DualVisibility::Rendering
   PRIVATE ${DUALVISIBILITY_WARNINGS})

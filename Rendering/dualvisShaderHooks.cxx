@@ -9,6 +9,10 @@
 #include "vtkDualVisibilityLabelSlot.h"
 #include "vtkDualVisibilityPointBounds.h"
 #include "vtkDualVisibilityRayInit.h"
+#include "vtkDualVisibilityScreenDeclarations.h"
+#include "vtkDualVisibilityScreenExit.h"
+#include "vtkDualVisibilityScreenPiece.h"
+#include "vtkDualVisibilityScreenRayInit.h"
 #include "vtkDualVisibilitySkipDeclarations.h"
 #include "vtkDualVisibilitySkipExit.h"
 #include "vtkDualVisibilitySkipRayInit.h"
@@ -53,6 +57,8 @@ std::string Replaced(std::string text, const std::string& what, const std::strin
 const std::string RayInitEndLine = "g_jitterValue = jitterValue;";
 const std::string RayLoopStart = "while (!g_exit)\n  {";
 const std::string PickingExitTag = "//VTK::Picking::Exit";
+// Several MPI ranks: after VTK's fragment output, where g_fragColor.a is the ray's final alpha.
+const std::string RenderToImageExitTag = "//VTK::RenderToImage::Exit";
 // VTK 9.2's loop text that the skip reproduces (the advance and both stop tests, raycasterfs
 // and the Terminate::Impl text): if VTK's loop changes, skipping must not run.
 const std::string VTKLoopText[] = { "g_dataPos += g_dirStep;",
@@ -93,6 +99,10 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
       declarations += "#extension GL_ARB_shading_language_420pack : require\n";
     }
     declarations += vtkDualVisibilityDeclarations;
+    if (layout.Distributed)
+    {
+      declarations += vtkDualVisibilityScreenDeclarations;
+    }
     if (layout.Labels)
     {
       declarations += Replaced(vtkDualVisibilityLabelDeclarations, LabelSampler,
@@ -117,6 +127,13 @@ void ShaderHooks::Install(vtkShaderProperty* property, const ShaderHookLayout& l
     {
       rayInit += vtkDualVisibilityLabelRayInit;
       accumulate = Replaced(accumulate, LabelSlotMarker, vtkDualVisibilityLabelSlot);
+    }
+    if (layout.Distributed)
+    {
+      rayInit += vtkDualVisibilityScreenRayInit;
+      accumulate = vtkDualVisibilityScreenPiece + accumulate;
+      property->AddFragmentShaderReplacement(RenderToImageExitTag, false,
+        std::string(vtkDualVisibilityScreenExit) + RenderToImageExitTag, false);
     }
     property->AddFragmentShaderReplacement(MatricesTag, false, rayInit, false);
     property->AddFragmentShaderReplacement(
@@ -151,6 +168,7 @@ void ShaderHooks::Remove(vtkShaderProperty* property)
   property->ClearFragmentShaderReplacement(RayInitEndLine, false);
   property->ClearFragmentShaderReplacement(RayLoopStart, false);
   property->ClearFragmentShaderReplacement(PickingExitTag, false);
+  property->ClearFragmentShaderReplacement(RenderToImageExitTag, false);
   for (int i = 0; i < MaximumInputs; ++i)
   {
     property->ClearFragmentShaderReplacement(TexturePositionStart(i), false);
@@ -190,6 +208,15 @@ std::string ShaderHooks::Verify(const std::string& source, const ShaderHookLayou
     {
       return "the label-map hooks (ray start and lookup) are not in VTK's ray-cast shader";
     }
+  }
+  if (layout.Histograms && layout.Distributed &&
+    (source.find("buffer DualVisibilityScreen") == std::string::npos ||
+      Count(source, "g_dvFront = g_dvPixel >= 0 ? dvScreen[g_dvPixel]") != 1 ||
+      Count(source, "dvScreen[g_dvPixel] = g_fragColor.a;") != 1 ||
+      Count(source, "greaterThanEqual(dvWorld, dvPieceMax)") != inputs))
+  {
+    return "a hook of several MPI ranks (the screen buffer, VTK's '" + MatricesTag + "' or '" +
+      RenderToImageExitTag + "') is not in VTK's ray-cast shader";
   }
   if (layout.MultiVolume)
   {

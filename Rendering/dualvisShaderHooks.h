@@ -22,6 +22,7 @@ struct ShaderHookLayout
   bool MultiVolume = false; ///< VTK's multi-volume shader (vtkMultiVolume with 2 inputs)
   bool Histograms = false;  ///< accumulate visibility (needs shader storage buffers)
   bool Skipping = false;    ///< empty-space skipping and tight ray bounds (dualvisEmptySpace.h)
+  bool Distributed = false; ///< several MPI ranks: the screen buffer (alpha image, T_front)
   bool Labels = false;      ///< a label map (with Histograms): per-label slots
   int LabelUnit = -1;       ///< the texture unit the label map is bound at
 
@@ -29,7 +30,8 @@ struct ShaderHookLayout
   {
     return this->Inputs == o.Inputs && this->MultiVolume == o.MultiVolume &&
       this->Histograms == o.Histograms && this->Skipping == o.Skipping &&
-      this->Labels == o.Labels && this->LabelUnit == o.LabelUnit;
+      this->Distributed == o.Distributed && this->Labels == o.Labels &&
+      this->LabelUnit == o.LabelUnit;
   }
   bool operator!=(const ShaderHookLayout& o) const { return !(*this == o); }
 };
@@ -42,7 +44,8 @@ public:
   /// the buffer declaration, the ROI frame at ray start and the accumulation before VTK's
   /// compositing line (with labels, the label lookup and its ray set-up); with skipping, the
   /// occupancy buffer, the tight ray bounds at ray start, the skip at the top of VTK's ray loop and
-  /// the skip counter at the end.
+  /// the skip counter at the end; distributed (with histograms), the screen buffer, each ray's
+  /// pixel and T_front at ray start and its alpha written at the end.
   static void Install(vtkShaderProperty* property, const ShaderHookLayout& layout);
   static void Remove(vtkShaderProperty* property);
 

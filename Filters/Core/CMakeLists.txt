@@ -15,6 +15,7 @@ set(sources
   dualvis/ContourStack.cxx
   dualvis/EmptySpace.cxx
   dualvis/ImageGrid.cxx
+  dualvis/PieceOrder.cxx
   dualvis/SeriesGeometry.cxx
   dualvis/SUV.cxx
   dualvis/TransferFunctionOptimizer.cxx
@@ -29,6 +30,7 @@ set(headers
   dualvis/HistogramSettings.h
   dualvis/ImageGrid.h
   dualvis/LabelMap.h
+  dualvis/PieceOrder.h
   dualvis/SeriesGeometry.h
   dualvis/StructureContours.h
   dualvis/SUV.h

@@ -2,11 +2,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
         // DualVisibility, DESIGN.md section 1: visibility = a * (1 - A), added to the bin of
         // this sample's scalar in its modality's histogram; the line after composites A.
+        // g_dvFront: the transparency in front of this rank's piece (1 on a single rank).
         // Slots (issue 11): the sample's label slot (0 without a label map) when the ROI box
         // counts it, and the whole view's slot (every sample kept) where there is one.
         if (dvAccumulate != 0)
         {
-          float dvVisibility = g_srcColor.a * (1.0 - g_fragColor.a);
+          float dvVisibility = g_dvFront * g_srcColor.a * (1.0 - g_fragColor.a);
           uint dvFixed = uint(dvVisibility * dvFixedPointScale + 0.5);
           if (dvFixed > 0u)
           {

@@ -10,6 +10,7 @@ layout(std430) buffer DualVisibilityHistograms
 };
 
 mat4 g_dvTexToBox; // ray texture coordinates to the ROI cuboid's frame, set once per ray
+float g_dvFront = 1.0; // transparency in front of this piece (several MPI ranks, else 1)
 
 // Adds value to the 64-bit sum at words (word, word + 1), with a carry into the high word.
 void dvAddFixed(int word, uint value)

@@ -8,6 +8,7 @@ add_executable(DualVisibilityCoreTests
   TestEmptySpace.cxx
   TestHistogramSettings.cxx
   TestLabelMap.cxx
+  TestPieceOrder.cxx
   TestSeriesGeometry.cxx
   TestSUV.cxx
   TestTransferFunctionOptimizer.cxx
