@@ -5,6 +5,8 @@
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 
+#include "dualvisHistogramTable.h"
+
 #include "dualvis/TransferFunctionOptimizer.h"
 
 #include <vtkAbstractArray.h>
@@ -221,6 +223,31 @@ int vtkVisibilityTransferFunctionOptimizer::AddDistributionGoal(
   return static_cast<int>(this->Internals->Goals.size()) - 1;
 }
 
+bool vtkVisibilityTransferFunctionOptimizer::SetGoalStructure(int goal, const char* structure)
+{
+  if (goal < 0 || goal >= this->GetNumberOfGoals() || !structure || !*structure)
+  {
+    vtkErrorMacro(<< "SetGoalStructure: goal " << goal << " does not exist (there are "
+                  << this->GetNumberOfGoals() << ") or the structure name is empty");
+    return false;
+  }
+  this->Internals->Goals[goal].Structure = structure;
+  this->Modified();
+  return true;
+}
+
+bool vtkVisibilityTransferFunctionOptimizer::SetGoalStructureLabel(int goal, int label)
+{
+  if (label <= 0)
+  {
+    vtkErrorMacro(<< "SetGoalStructureLabel: label " << label
+                  << " is not a structure (labels are 1 or more; 0 is no structure)");
+    return false;
+  }
+  // "label N": the table's name of an unnamed label, and matched by value when it has a name.
+  return this->SetGoalStructure(goal, ("label " + std::to_string(label)).c_str());
+}
+
 void vtkVisibilityTransferFunctionOptimizer::RemoveAllGoals()
 {
   this->Internals->Goals.clear();
@@ -366,6 +393,22 @@ bool vtkVisibilityTransferFunctionOptimizer::Initialize()
                     "ROIEnabled and ROIBounds on the mapper or the reference)");
     }
   }
+  if (in.Solver.NeedsStructures())
+  {
+    const bool labels = in.Mapper
+      ? in.Mapper->GetLabelMap() != nullptr
+      : (in.Reference ? in.Reference->GetNumberOfInputConnections(2) > 0 : true);
+    if (!labels)
+    {
+      const auto& goals = in.Solver.GetGoals();
+      const auto goal = std::find_if(goals.begin(), goals.end(),
+        [](const dualvis::VisibilityGoal& g) { return !g.Structure.empty(); });
+      return refuse("goal " + std::to_string(goal - goals.begin()) + " counts inside structure \"" +
+        goal->Structure +
+        "\", but the evaluator has no label map (SetLabelMap on the mapper, SetLabelMapData "
+        "or SetLabelMapConnection on the reference)");
+    }
+  }
   in.Initialized = true;
   in.StopReason = "running";
   return true;
@@ -378,15 +421,19 @@ bool vtkVisibilityTransferFunctionOptimizer::NeedsROI()
 
 bool vtkVisibilityTransferFunctionOptimizer::NeedsWholeView()
 {
+  // A render with the ROI off is needed for structures counted whole, and for the whole view
+  // only where no ROI render is made: a render with the ROI on has the whole view's columns.
+  bool wholeView = false;
   for (const auto& goal : this->Internals->Goals)
   {
-    if (!goal.InROI || goal.Kind == dualvis::GoalKind::AtLeastShare ||
-      goal.Kind == dualvis::GoalKind::AtMostShare)
+    if (!goal.Structure.empty() && !goal.InROI)
     {
-      return true; // shares are of the whole view's visibility
+      return true;
     }
+    wholeView = wholeView || (goal.Structure.empty() && !goal.InROI) ||
+      goal.Kind == dualvis::GoalKind::AtLeastShare || goal.Kind == dualvis::GoalKind::AtMostShare;
   }
-  return false;
+  return wholeView && !this->NeedsROI();
 }
 
 bool vtkVisibilityTransferFunctionOptimizer::IsDone()
@@ -408,46 +455,126 @@ bool vtkVisibilityTransferFunctionOptimizer::GetNextMayBeCoarse()
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// Bin centres of "<N> value" and visibility of @a column; false where either is missing.
+bool ReadColumn(vtkTable* table, const std::string& modality, const std::string& column,
+  dualvis::BinnedVisibility& out)
+{
+  out = dualvis::BinnedVisibility();
+  auto* values = vtkDataArray::SafeDownCast(table->GetColumnByName((modality + " value").c_str()));
+  auto* visibility = vtkDataArray::SafeDownCast(table->GetColumnByName(column.c_str()));
+  if (!values || !visibility)
+  {
+    return false;
+  }
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    out.Values.push_back(values->GetComponent(r, 0));
+    out.Visibility.push_back(visibility->GetComponent(r, 0));
+  }
+  return true;
+}
+
+/// The table's structure name for a goal's @a structure: itself where LabelNames holds it,
+/// else the name of label N for "label N"; empty if the table has no such structure, with
+/// @a known listing the structures it has.
+std::string StructureName(vtkTable* table, const std::string& structure, std::string& known)
+{
+  auto* names = vtkStringArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("LabelNames"));
+  auto* values = vtkDataArray::SafeDownCast(table->GetFieldData()->GetArray("LabelValues"));
+  std::ostringstream list;
+  std::string found;
+  for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
+  {
+    const std::string name = names->GetValue(i);
+    const int value = values && i < values->GetNumberOfTuples()
+      ? static_cast<int>(values->GetComponent(i, 0))
+      : static_cast<int>(i);
+    if (value == 0)
+    {
+      continue; // "no structure" is not a goal's region
+    }
+    list << (list.str().empty() ? "" : ", ") << "\"" << name << "\" (label " << value << ")";
+    if (found.empty() && (name == structure || "label " + std::to_string(value) == structure))
+    {
+      found = name;
+    }
+  }
+  known = list.str().empty() ? std::string("none") : list.str();
+  return found;
+}
+} // namespace
+
 bool vtkVisibilityTransferFunctionOptimizer::ReadTable(
-  vtkTable* table, bool inROI, const char* what)
+  vtkTable* table, bool inROI, bool wholeView, const char* what)
 {
   vtkInternals& in = *this->Internals;
   std::ostringstream why;
   why << "evaluation " << in.Solver.GetNumberOfEvaluations() + 1 << " (" << what << "): ";
+  const auto fail = [&](const std::string& problem)
+  {
+    in.Solver.SetEvaluationFailed(why.str() + problem);
+    return false;
+  };
   if (!table || table->GetNumberOfRows() == 0)
   {
     auto* reason = table
       ? vtkStringArray::SafeDownCast(table->GetFieldData()->GetAbstractArray("InvalidReason"))
       : nullptr;
-    why << "the histograms are invalid"
-        << (reason && reason->GetNumberOfValues() ? ": " + reason->GetValue(0) : std::string());
-    in.Solver.SetEvaluationFailed(why.str());
-    return false;
+    return fail("the histograms are invalid" +
+      (reason && reason->GetNumberOfValues() ? ": " + reason->GetValue(0) : std::string()));
   }
   for (int m = 0; m < 2; ++m)
   {
-    dualvis::BinnedVisibility& h = inROI ? in.Pending.InROI[m] : in.Pending.Whole[m];
-    h = dualvis::BinnedVisibility();
     const std::string name = in.ResolvedNames[m];
-    auto* values = vtkDataArray::SafeDownCast(table->GetColumnByName((name + " value").c_str()));
-    auto* visibility =
-      vtkDataArray::SafeDownCast(table->GetColumnByName((name + " visibility").c_str()));
     const bool used = std::any_of(in.Goals.begin(), in.Goals.end(),
       [m](const dualvis::VisibilityGoal& g) { return g.Modality == m; });
-    if (!values || !visibility)
+    // The main columns: inside the ROI for an ROI render, else the whole view unless counted
+    // labels restrict them (then the "(whole view)" columns are the whole view).
+    const std::string whole = dualvis::VisibilityColumn(name) + dualvis::WholeViewSuffix;
+    const bool hasWhole = table->GetColumnByName(whole.c_str()) != nullptr;
+    if (inROI && !ReadColumn(table, name, dualvis::VisibilityColumn(name), in.Pending.InROI[m]) &&
+      used)
     {
-      if (used)
-      {
-        why << "the table has no \"" << name << " visibility\" column, which a goal needs";
-        in.Solver.SetEvaluationFailed(why.str());
-        return false;
-      }
+      return fail(
+        "the table has no \"" + dualvis::VisibilityColumn(name) + "\" column, which a goal needs");
+    }
+    if (wholeView &&
+      !ReadColumn(
+        table, name, hasWhole ? whole : dualvis::VisibilityColumn(name), in.Pending.Whole[m]) &&
+      used)
+    {
+      return fail("the table has no \"" + (inROI ? whole : dualvis::VisibilityColumn(name)) +
+        "\" column, which a goal needs");
+    }
+  }
+  // Structures: their columns from the same render (no render of their own).
+  for (std::size_t g = 0; g < in.Goals.size(); ++g)
+  {
+    const dualvis::VisibilityGoal& goal = in.Goals[g];
+    if (goal.Structure.empty() || goal.InROI != inROI)
+    {
       continue;
     }
-    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    std::string known;
+    const std::string structure = StructureName(table, goal.Structure, known);
+    if (structure.empty())
     {
-      h.Values.push_back(values->GetComponent(r, 0));
-      h.Visibility.push_back(visibility->GetComponent(r, 0));
+      return fail("goal " + std::to_string(g) + " counts inside structure \"" + goal.Structure +
+        "\", which the label map does not have (its structures: " + known + ")");
+    }
+    auto& histograms =
+      (inROI ? in.Pending.InStructureInROI : in.Pending.InStructure)[goal.Structure];
+    for (int m = 0; m < 2; ++m)
+    {
+      const std::string column =
+        dualvis::VisibilityColumn(in.ResolvedNames[m]) + dualvis::LabelSuffix(structure);
+      if (!ReadColumn(table, in.ResolvedNames[m], column, histograms[m]) && goal.Modality == m)
+      {
+        return fail(
+          "the table has no \"" + column + "\" column, which goal " + std::to_string(g) + " needs");
+      }
     }
   }
   return true;
@@ -461,12 +588,13 @@ void vtkVisibilityTransferFunctionOptimizer::SetEvaluation(vtkTable* whole, vtkT
     return;
   }
   in.Pending = dualvis::VisibilityEvaluation();
-  if (this->NeedsWholeView() && !this->ReadTable(whole, false, "whole view"))
+  const bool wholeRender = this->NeedsWholeView();
+  if (wholeRender && !this->ReadTable(whole, false, true, "whole view"))
   {
     this->Finish();
     return;
   }
-  if (this->NeedsROI() && !this->ReadTable(inROI, true, "inside the ROI"))
+  if (this->NeedsROI() && !this->ReadTable(inROI, true, !wholeRender, "inside the ROI"))
   {
     this->Finish();
     return;

@@ -33,9 +33,11 @@
  *   detail of dualvisLevelOfDetail), the points the line search accepts are always exact;
  * - the CPU reference, vtkDualVisibilityHistogramFilter with its camera (SetReference);
  * - the caller (pvpython, a Qt panel): ApplyNextOpacities(), render, SetEvaluation(tables).
- * Goals counted inside the ROI use the evaluator's own ROI box; where both the whole view and
- * the ROI are needed, an evaluation is two renders (ROI off, then on), and the ROI switch is
- * left as it was found.
+ * Goals counted inside the ROI use the evaluator's own ROI box; goals inside a structure
+ * (SetGoalStructure) its label map. An evaluation is one render with the ROI on where a goal
+ * counts inside the ROI (its table also holds the whole view's and the structures' columns),
+ * plus one with the ROI off where a structure is counted whole (or where no goal needs the
+ * ROI); the ROI switch is left as it was found.
  *
  * Step by step (progress bars, cancel): Initialize(), then Step() until IsDone(); each Step is
  * one evaluation and fires vtkCommand::ProgressEvent (call data: a double, the fraction of the
@@ -145,6 +147,17 @@ public:
   int AddKeepGoal(
     int modality, double low, double high, bool inROI, double fraction, double weight = 1.0);
   int AddDistributionGoal(int modality, bool inROI, vtkDoubleArray* target, double weight = 1.0);
+  /**
+   * Counts goal @a goal inside a structure of the label map only (issue 12, labels): by its
+   * name, e.g. "GTV_Mass_PET", or by its label value (SetGoalStructureLabel(goal, 1), named
+   * "label 1" in the goal's label). With the goal's inROI: the part of the structure inside
+   * the ROI box. Shares stay shares of all of the modality's visibility in the view. The
+   * evaluator needs a label map (else Initialize refuses); a structure the label map does not
+   * have stops the run at its first evaluation, naming the structures it has. False, with an
+   * error, for a goal index that does not exist.
+   */
+  bool SetGoalStructure(int goal, const char* structure);
+  bool SetGoalStructureLabel(int goal, int label);
   void RemoveAllGoals();
   int GetNumberOfGoals();
   /// The goal's label, e.g. "PET 3 to 10 in ROI share >= 0.6" (the history's column name).
@@ -220,8 +233,10 @@ public:
   ///@{
   /**
    * Driven by the caller (no evaluator set): write the next opacities into the functions,
-   * render, then hand over the tables of that render: @a whole without the ROI, @a inROI
-   * with it (either may be null where NeedsWholeView() / NeedsROI() say it is not needed).
+   * render, then hand over the tables of that render: @a whole rendered without the ROI,
+   * @a inROI with it (either may be null where NeedsWholeView() / NeedsROI() say that render
+   * is not needed; without a @a whole render, the whole view is read from @a inROI's
+   * "(whole view)" columns). Structure goals read the per-label columns of the same tables.
    * An empty or invalid table (field data InvalidReason) stops the run, keeping the best.
    */
   void ApplyNextOpacities();
@@ -267,7 +282,10 @@ private:
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 
-  bool ReadTable(vtkTable* table, bool inROI, const char* what);
+  /// Reads @a table into the pending evaluation: inside the ROI (@a inROI), the whole view
+  /// (@a wholeView: the "(whole view)" columns where the table has them), and the structures
+  /// of the goals counted in the same region.
+  bool ReadTable(vtkTable* table, bool inROI, bool wholeView, const char* what);
   bool EvaluateWithRenderer();
   bool EvaluateWithReference();
   void Finish();

@@ -266,3 +266,50 @@ TEST(TransferFunctionOptimizer, GoalLabels)
 }
 
 } // namespace
+
+// Goals inside a structure of a label map (issue 12, labels): ray A's lesion is structure
+// "GTV"; its histograms come in InStructure, the share is of the whole view's PET.
+TEST(TransferFunctionOptimizer, StructureGoalReadsTheStructuresHistograms)
+{
+  std::vector<VisibilityGoal> goals = LesionGoals();
+  goals[0].InROI = false;
+  goals[0].Structure = "GTV";
+  TransferFunctionOptimizer solver;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.2 }, goals, OptimizerSettings()));
+  EXPECT_TRUE(solver.NeedsStructures());
+  EXPECT_FALSE(solver.NeedsROI());
+  int evaluations = 0;
+  while (!solver.IsDone() && evaluations < 10000)
+  {
+    const std::vector<double> x = solver.GetNextOpacities();
+    VisibilityEvaluation e = TwoRays(x);
+    e.InROI[0] = e.InROI[1] = BinnedVisibility(); // a structure goal must not read the ROI
+    auto& gtv = e.InStructure["GTV"];
+    gtv[0].Values = { 0.0, 1000.0 };
+    gtv[0].Visibility = { 0.0, 0.0 };
+    gtv[1].Values = { 2.0, 5.0 };
+    gtv[1].Visibility = { 0.0, PETOpacity * (1 - x[0]) };
+    solver.SetEvaluation(e);
+    ++evaluations;
+  }
+  EXPECT_EQ(solver.GetStopReason(), StopReason::GoalsMet) << solver.GetMessage();
+  const std::vector<double>& best = solver.GetBestOpacities();
+  EXPECT_GE(LesionShare(best), 0.6);
+  EXPECT_NEAR(solver.GetHistory().back().Measures[0], LesionShare(best), 1e-12);
+  const std::string names[2] = { "CT", "PET" };
+  EXPECT_EQ(GoalLabel(goals[0], names), "PET 3 to 10 in GTV share >= 0.6");
+}
+
+TEST(TransferFunctionOptimizer, MissingStructureStopsNamingIt)
+{
+  std::vector<VisibilityGoal> goals = LesionGoals();
+  goals[0].Structure = "GTV"; // in the ROI: InStructureInROI must hold it
+  TransferFunctionOptimizer solver;
+  ASSERT_TRUE(solver.Initialize({ 0.9, 0.2 }, goals, OptimizerSettings()));
+  VisibilityEvaluation e = TwoRays(solver.GetNextOpacities());
+  e.InStructure["GTV"]; // the whole structure is there, its part in the ROI is not
+  solver.SetEvaluation(e);
+  EXPECT_EQ(solver.GetStopReason(), StopReason::InvalidEvaluation);
+  EXPECT_NE(solver.GetMessage().find("\"GTV\" inside the ROI"), std::string::npos)
+    << solver.GetMessage();
+}

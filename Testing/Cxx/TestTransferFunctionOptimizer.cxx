@@ -18,16 +18,21 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolumeProperty.h>
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -271,7 +276,8 @@ TEST(TransferFunctionOptimizer, GoalAlreadyMetGivesZeroIterations)
   EXPECT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
   EXPECT_EQ(optimizer->GetNumberOfIterations(), 0);
   EXPECT_EQ(optimizer->GetNumberOfEvaluations(), 1);
-  EXPECT_EQ(optimizer->GetNumberOfRenders(), 2); // whole view and ROI
+  // One render with the ROI on: its table holds the whole view's columns as well.
+  EXPECT_EQ(optimizer->GetNumberOfRenders(), 1);
   EXPECT_EQ(NodesOf(scene.CT), before);
   EXPECT_EQ(optimizer->GetHistoryTable()->GetNumberOfRows(), 1);
 }
@@ -500,7 +506,7 @@ TEST(TransferFunctionOptimizer, StepByStepWithProgressAndCancel)
   cancelled->SetReference(scene.Reference);
   AddGoals(cancelled);
   vtkNew<CancelAfter> cancel;
-  cancel->Limit = static_cast<int>(renders[1]) / 2; // renders -> evaluations (two per)
+  cancel->Limit = static_cast<int>(renders[1]); // one render per evaluation (ROI on)
   cancelled->AddObserver(vtkCommand::ProgressEvent, cancel);
   cancelled->Optimize();
   EXPECT_NE(std::string(cancelled->GetStopReason()).find("cancelled"), std::string::npos)
@@ -513,4 +519,267 @@ TEST(TransferFunctionOptimizer, StepByStepWithProgressAndCancel)
     EXPECT_EQ(after[i][1], cancelled->GetBestOpacity(i)) << "point " << i;
   }
   EXPECT_NE(after, start);
+}
+
+//------------------------------------------------------------------------------
+// Goals inside a structure of a label map (issue 12 with issue 11's label maps): the thigh
+// sarcoma as label 1 "GTV" on the CT's grid, from the phantom's own geometry
+// (vtkPETCTPhantomSource: ellipsoid centre (-100, -25, 160), radii 38 x 35 x 45 mm).
+namespace
+{
+constexpr double GTVShareGoal = 0.10; // the sarcoma (without the box's margin) in the view
+
+vtkSmartPointer<vtkImageData> SarcomaLabelMap(vtkImageData* grid)
+{
+  const double centre[3] = { -100, -25, 160 }, radius[3] = { 38, 35, 45 };
+  auto labels = vtkSmartPointer<vtkImageData>::New();
+  labels->CopyStructure(grid);
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetName("Label");
+  values->SetNumberOfTuples(labels->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < labels->GetNumberOfPoints(); ++id)
+  {
+    double p[3], r = 0.0;
+    labels->GetPoint(id, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      r += (p[k] - centre[k]) * (p[k] - centre[k]) / (radius[k] * radius[k]);
+    }
+    values->SetValue(id, r <= 1.0 ? 1 : 0);
+  }
+  labels->GetPointData()->SetScalars(values);
+  vtkNew<vtkStringArray> names;
+  names->SetName("LabelNames");
+  names->InsertNextValue("GTV");
+  vtkNew<vtkIntArray> numbers;
+  numbers->SetName("LabelValues");
+  numbers->InsertNextValue(1);
+  labels->GetFieldData()->AddArray(names);
+  labels->GetFieldData()->AddArray(numbers);
+  return labels;
+}
+
+/// The occluded sarcoma with the label map on the CPU reference.
+struct OccludedGTV : OccludedLesion
+{
+  vtkSmartPointer<vtkImageData> Labels = SarcomaLabelMap(this->Pair.CT);
+  OccludedGTV() { this->Reference->SetLabelMapData(this->Labels); }
+
+  /// The GTV's share of all visible PET (SUV 3-16), from a fresh CPU render with the ROI off,
+  /// read from the per-label column: independent of the optimiser's reading.
+  double GTVShare()
+  {
+    this->Reference->SetROIEnabled(false);
+    this->Reference->Modified();
+    this->Reference->Update();
+    vtkTable* table = this->Reference->GetHistogramTable();
+    const std::vector<double> values = Column(table, "PET value");
+    const std::vector<double> gtv = Column(table, "PET visibility [GTV]");
+    const std::vector<double> all = Column(table, "PET visibility");
+    this->Reference->SetROIEnabled(true);
+    EXPECT_EQ(gtv.size(), values.size()) << "no GTV column";
+    double inGTV = 0.0, total = 0.0;
+    for (std::size_t r = 0; r < values.size() && r < gtv.size(); ++r)
+    {
+      inGTV += values[r] >= 3 && values[r] <= 16 ? gtv[r] : 0.0;
+      total += all[r];
+    }
+    return total > 0.0 ? inGTV / total : 0.0;
+  }
+};
+
+void AddGTVGoals(vtkVisibilityTransferFunctionOptimizer* optimizer, const char* structure = "GTV")
+{
+  const int gtv = optimizer->AddMinimumShareGoal(1, 3, 16, false, GTVShareGoal);
+  optimizer->SetGoalStructure(gtv, structure);
+  optimizer->AddKeepGoal(0, -200, 300, false, ContextGoal);
+}
+} // namespace
+
+TEST(TransferFunctionOptimizer, LabelGoalCPULiftsTheOccludedGTV)
+{
+  OccludedGTV scene;
+  const double start = scene.GTVShare();
+  ASSERT_LT(start, 0.05) << "the GTV must start occluded";
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetReference(scene.Reference);
+  AddGTVGoals(optimizer);
+  EXPECT_EQ(optimizer->GetGoalLabel(0), "PET 3 to 16 in GTV share >= 0.1");
+  ASSERT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  ExpectAGoodRun(optimizer, before, NodesOf(scene.CT), "CPU, GTV");
+  const double after = scene.GTVShare();
+  EXPECT_GE(after, GTVShareGoal);
+  // The optimiser's last measure is the share a fresh render gives.
+  const std::vector<double> measured =
+    Column(optimizer->GetHistoryTable(), "PET 3 to 16 in GTV share >= 0.1");
+  ASSERT_FALSE(measured.empty());
+  EXPECT_NEAR(measured.back(), after, 1e-9);
+  // One render per evaluation (ROI off): the GTV's columns come with the whole view's.
+  EXPECT_EQ(optimizer->GetNumberOfRenders(), optimizer->GetNumberOfEvaluations());
+  EXPECT_TRUE(scene.Reference->GetROIEnabled()) << "the ROI switch was not restored";
+  std::cout << "CPU, GTV: share " << start << " -> " << after << ", "
+            << optimizer->GetNumberOfIterations() << " iterations, "
+            << optimizer->GetNumberOfRenders() << " renders\n";
+}
+
+TEST(TransferFunctionOptimizer, LabelGoalByValueEqualsByName)
+{
+  OccludedGTV byName, byValue;
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> a, b;
+  a->SetReference(byName.Reference);
+  AddGTVGoals(a);
+  b->SetReference(byValue.Reference);
+  AddGTVGoals(b);
+  ASSERT_TRUE(b->SetGoalStructureLabel(0, 1));
+  EXPECT_EQ(b->GetGoalLabel(0), "PET 3 to 16 in label 1 share >= 0.1");
+  ASSERT_TRUE(a->Optimize()) << a->GetStopReason();
+  ASSERT_TRUE(b->Optimize()) << b->GetStopReason();
+  EXPECT_EQ(NodesOf(byName.CT), NodesOf(byValue.CT));
+  EXPECT_EQ(Column(a->GetHistoryTable(), "energy"), Column(b->GetHistoryTable(), "energy"));
+}
+
+TEST(TransferFunctionOptimizer, LabelGoalGPUAndCPUEndWithin002)
+{
+  OccludedGTV cpuScene;
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> cpu;
+  cpu->SetReference(cpuScene.Reference);
+  AddGTVGoals(cpu);
+  ASSERT_TRUE(cpu->Optimize()) << cpu->GetStopReason();
+  const double cpuShare = cpuScene.GTVShare();
+
+  OccludedGTV gpuScene;
+  const Nodes before = NodesOf(gpuScene.CT);
+  GPUScene gpu(gpuScene.Pair.CT, gpuScene.Pair.PET, gpuScene.CT, gpuScene.Pair.PETProperty, Width,
+    Height, SampleDistance);
+  FrontView(gpu.Camera);
+  OccludedLesion::SetBins(gpu.Mapper);
+  gpu.Mapper->SetLabelMap(gpuScene.Labels);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+  optimizer->SetRenderWindow(gpu.Window);
+  optimizer->SetMapper(gpu.Mapper);
+  optimizer->SetVolumeProperty(0, gpuScene.CT);
+  AddGTVGoals(optimizer);
+  ASSERT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+  ExpectAGoodRun(optimizer, before, NodesOf(gpuScene.CT), "GPU, GTV");
+  EXPECT_TRUE(gpu.Mapper->GetROIEnabled()) << "the ROI switch was not restored";
+  // Checked by a fresh CPU render of the GPU's result.
+  const double gpuShare = gpuScene.GTVShare();
+  EXPECT_GE(gpuShare, GTVShareGoal - 0.01);
+  EXPECT_NEAR(cpuShare, gpuShare, 0.02);
+  std::cout << "GTV share: CPU run " << cpuShare << " (" << cpu->GetNumberOfIterations()
+            << " iterations, " << cpu->GetNumberOfRenders() << " renders), GPU run " << gpuShare
+            << " (" << optimizer->GetNumberOfIterations() << ", " << optimizer->GetNumberOfRenders()
+            << ")\n";
+}
+
+TEST(TransferFunctionOptimizer, LabelGoalRendersOnlyWhatTheRegionsNeed)
+{
+  OccludedGTV scene;
+  scene.CT->GetScalarOpacity()->DeepCopy(OccludingCT(0.2)->GetScalarOpacity()); // goals hold
+  struct Case
+  {
+    bool GTV, GTVInROI, InROI;
+    int Renders;
+  };
+  // GTV whole: ROI off; GTV in the box or a box goal: ROI on (whole view from its columns);
+  // the GTV whole and a box goal: both.
+  for (const Case& c : { Case{ true, false, false, 1 }, Case{ true, true, false, 1 },
+         Case{ false, false, true, 1 }, Case{ true, false, true, 2 } })
+  {
+    vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+    optimizer->SetReference(scene.Reference);
+    if (c.GTV)
+    {
+      optimizer->SetGoalStructure(
+        optimizer->AddMinimumShareGoal(1, 3, 16, c.GTVInROI, 0.01), "GTV");
+    }
+    optimizer->AddMinimumShareGoal(1, 3, 16, c.InROI, 0.01);
+    EXPECT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+    EXPECT_EQ(optimizer->GetNumberOfEvaluations(), 1);
+    EXPECT_EQ(optimizer->GetNumberOfRenders(), c.Renders)
+      << "GTV " << c.GTV << " in ROI " << c.GTVInROI << ", box goal " << c.InROI;
+  }
+}
+
+TEST(TransferFunctionOptimizer, WholeViewColumnsOfAnROIRenderEqualAnROIOffRender)
+{
+  // Why one render serves the whole view and the ROI: the ROI only sorts what is counted.
+  OccludedGTV scene;
+  scene.Reference->SetROIEnabled(true);
+  scene.Reference->Update();
+  vtkNew<vtkTable> on;
+  on->DeepCopy(scene.Reference->GetHistogramTable());
+  scene.Reference->SetROIEnabled(false);
+  scene.Reference->Update();
+  vtkTable* off = scene.Reference->GetHistogramTable();
+  for (const char* m : { "CT", "PET" })
+  {
+    const std::vector<double> whole = Column(on, std::string(m) + " visibility (whole view)");
+    ASSERT_FALSE(whole.empty()) << m;
+    EXPECT_EQ(whole, Column(off, std::string(m) + " visibility")) << m;
+  }
+  GPUScene gpu(
+    scene.Pair.CT, scene.Pair.PET, scene.CT, scene.Pair.PETProperty, Width, Height, SampleDistance);
+  FrontView(gpu.Camera);
+  OccludedLesion::SetBins(gpu.Mapper);
+  gpu.Window->Render();
+  vtkNew<vtkTable> gpuOn;
+  gpuOn->DeepCopy(gpu.Mapper->GetHistogramTable());
+  gpu.Mapper->SetROIEnabled(false);
+  gpu.Window->Render();
+  for (const char* m : { "CT", "PET" })
+  {
+    const std::vector<double> whole = Column(gpuOn, std::string(m) + " visibility (whole view)");
+    const std::vector<double> offGPU =
+      Column(gpu.Mapper->GetHistogramTable(), std::string(m) + " visibility");
+    ASSERT_EQ(whole.size(), offGPU.size()) << m;
+    for (std::size_t i = 0; i < whole.size(); ++i)
+    {
+      EXPECT_NEAR(whole[i], offGPU[i], 1e-6 * (1.0 + std::abs(offGPU[i]))) << m << " bin " << i;
+    }
+  }
+}
+
+TEST(TransferFunctionOptimizer, LabelGoalBadInputNamesTheProblem)
+{
+  // No label map: refused at Initialize.
+  OccludedLesion plain;
+  vtkNew<MessageRecorder> messages;
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> noLabels;
+  messages->Observe(noLabels);
+  noLabels->SetReference(plain.Reference);
+  AddGTVGoals(noLabels);
+  EXPECT_FALSE(noLabels->Initialize());
+  EXPECT_TRUE(messages->HasError("counts inside structure \"GTV\", but the evaluator has no "
+                                 "label map"))
+    << messages->Summary();
+  // A structure the label map does not have: stops at the first evaluation, naming those it
+  // has, the functions untouched.
+  OccludedGTV scene;
+  const Nodes before = NodesOf(scene.CT);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> unknown;
+  messages->Observe(unknown);
+  unknown->SetReference(scene.Reference);
+  AddGTVGoals(unknown, "Bladder");
+  EXPECT_FALSE(unknown->Optimize());
+  EXPECT_TRUE(messages->HasWarning("\"Bladder\", which the label map does not have (its "
+                                   "structures: \"GTV\" (label 1))"))
+    << messages->Summary();
+  EXPECT_NE(std::string(unknown->GetStopReason()).find("invalid evaluation"), std::string::npos)
+    << unknown->GetStopReason();
+  EXPECT_EQ(NodesOf(scene.CT), before);
+  vtkNew<vtkVisibilityTransferFunctionOptimizer> byValue;
+  messages->Observe(byValue);
+  byValue->SetReference(scene.Reference);
+  AddGTVGoals(byValue);
+  EXPECT_TRUE(byValue->SetGoalStructureLabel(0, 7));
+  EXPECT_FALSE(byValue->Optimize());
+  EXPECT_TRUE(messages->HasWarning("\"label 7\", which the label map does not have"))
+    << messages->Summary();
+  // Bad goal indices and label 0.
+  EXPECT_FALSE(byValue->SetGoalStructure(5, "GTV"));
+  EXPECT_TRUE(messages->HasError("goal 5 does not exist")) << messages->Summary();
+  EXPECT_FALSE(byValue->SetGoalStructureLabel(0, 0));
+  EXPECT_TRUE(messages->HasError("label 0 is not a structure")) << messages->Summary();
 }

@@ -34,8 +34,23 @@ double BinnedVisibility::InRange(double low, double high) const
 
 namespace
 {
+/// The structure's histograms a goal counts in, or null where the evaluation lacks them.
+const std::array<BinnedVisibility, 2>* StructureOf(
+  const VisibilityEvaluation& e, const VisibilityGoal& goal)
+{
+  const auto& structures = goal.InROI ? e.InStructureInROI : e.InStructure;
+  const auto found = structures.find(goal.Structure);
+  return found == structures.end() ? nullptr : &found->second;
+}
+
 const BinnedVisibility& Region(const VisibilityEvaluation& e, const VisibilityGoal& goal)
 {
+  static const BinnedVisibility nothing;
+  if (!goal.Structure.empty())
+  {
+    const auto* structure = StructureOf(e, goal);
+    return structure ? (*structure)[goal.Modality] : nothing;
+  }
   return goal.InROI ? e.InROI[goal.Modality] : e.Whole[goal.Modality];
 }
 
@@ -142,6 +157,7 @@ std::string GoalLabel(const VisibilityGoal& goal, const std::string modalityName
   {
     label << " " << goal.Low << " to " << goal.High;
   }
+  label << (goal.Structure.empty() ? "" : " in " + goal.Structure);
   label << (goal.InROI ? " in ROI" : "");
   switch (goal.Kind)
   {
@@ -260,6 +276,12 @@ bool TransferFunctionOptimizer::NeedsROI() const
     this->Goals.begin(), this->Goals.end(), [](const VisibilityGoal& g) { return g.InROI; });
 }
 
+bool TransferFunctionOptimizer::NeedsStructures() const
+{
+  return std::any_of(this->Goals.begin(), this->Goals.end(),
+    [](const VisibilityGoal& g) { return !g.Structure.empty(); });
+}
+
 int TransferFunctionOptimizer::GetNumberOfIterations() const
 {
   return this->History.empty() ? 0 : this->History.back().Iteration;
@@ -314,6 +336,14 @@ void TransferFunctionOptimizer::SetEvaluation(const VisibilityEvaluation& evalua
   }
   for (const VisibilityGoal& goal : this->Goals)
   {
+    if (!goal.Structure.empty() && !StructureOf(evaluation, goal))
+    {
+      // Never read a missing structure as zero visibility: that would be a wrong share.
+      this->Stop(StopReason::InvalidEvaluation,
+        "the evaluation has no histogram of structure \"" + goal.Structure + "\"" +
+          (goal.InROI ? " inside the ROI" : ""));
+      return;
+    }
     const BinnedVisibility& region = Region(evaluation, goal);
     if (goal.Kind == GoalKind::Distribution && region.Visibility.size() != goal.Distribution.size())
     {

@@ -10,7 +10,9 @@
 #ifndef dualvis_TransferFunctionOptimizer_h
 #define dualvis_TransferFunctionOptimizer_h
 
+#include <array>
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,11 +30,14 @@ struct BinnedVisibility
 };
 
 /// The histograms of one evaluation (one set of opacities): per modality (0 first, e.g. CT;
-/// 1 second, e.g. PET) over the whole view and, where a goal needs it, inside the ROI.
+/// 1 second, e.g. PET) over the whole view and, where a goal needs it, inside the ROI and
+/// inside structures of a label map (by the goal's Structure), in the whole view or in the ROI.
 struct VisibilityEvaluation
 {
   BinnedVisibility Whole[2];
   BinnedVisibility InROI[2];
+  std::map<std::string, std::array<BinnedVisibility, 2>> InStructure;
+  std::map<std::string, std::array<BinnedVisibility, 2>> InStructureInROI;
 };
 
 /// What a goal asks of a modality's visibility.
@@ -57,7 +62,10 @@ struct VisibilityGoal
   int Modality = 1;
   double Low = 0.0, High = 0.0; ///< value range (data units, bin centres inside count)
   bool InROI = false;           ///< the visibility counted inside the ROI only
-  double Target = 0.0;          ///< share or kept fraction, 0 to 1 (unused by Distribution)
+  /// Non-empty: counted inside this structure of the label map only (with InROI: the part of
+  /// it inside the ROI); the key of the evaluation's InStructure / InStructureInROI.
+  std::string Structure;
+  double Target = 0.0; ///< share or kept fraction, 0 to 1 (unused by Distribution)
   double Weight = 1.0;
   std::vector<double> Distribution; ///< Distribution: target per bin (normalised here)
   std::string Label;                ///< for the history; made from the fields when empty
@@ -137,6 +145,8 @@ public:
   bool GetNextMayBeCoarse() const { return this->NextCoarse; }
   /// Whether goals count inside the ROI (the caller must then fill InROI as well).
   bool NeedsROI() const;
+  /// Whether goals count inside structures (the caller fills InStructure / InStructureInROI).
+  bool NeedsStructures() const;
   void SetEvaluation(const VisibilityEvaluation& evaluation);
   /// The evaluation could not be made (invalid histograms): stops, keeping the best point.
   void SetEvaluationFailed(const std::string& why);
