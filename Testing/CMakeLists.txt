@@ -43,7 +43,7 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
                           test_two_views test_delete_pet test_plugin_twice test_mpi_ranks
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
                           test_roi_outline test_histogram_settings test_uptake_statistics
-                          test_label_map test_optimize)
+                          test_label_map test_optimize test_optimize_label)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

@@ -5,18 +5,24 @@
 // CPU reference, on the phantom (thigh sarcoma behind an opaque CT, box around it) and on
 // STS_001 (../shared/data: CT thigh crop, whole-body PET, the CT crop's box as the tumour box),
 // against the frame time of the same window. Medians over runs; the frame time is the median
-// of 5 still renders of the start opacities in the same window.
+// of 5 still renders of the start opacities in the same window. Goals: "box" (the lesion's
+// PET in the box, one render per evaluation: the ROI render's table holds the whole view) and
+// "gtv" (the lesion's PET inside the label map's GTV: the phantom's sarcoma as label 1, STS_001's
+// GTV_Mass_PET rasterised onto the CT grid). Mode "twopass" is the baseline of the box goals
+// as they were rendered before (an ROI-off render for the whole view, then the ROI render).
 //
 //   BenchmarkTransferFunctionOptimizer [runs=3] [width=240] [height=320]
-//     [--scenes=phantom,sts] [--modes=gpu,coarse,cpu] [--output=DIR]
+//     [--scenes=phantom,sts] [--modes=gpu,coarse,cpu,twopass] [--goals=box,gtv] [--output=DIR]
 //   DIR: before/after PNGs (GPU, else CPU run) and the history CSV of the first run;
-//   DUALVIS_STS_SAMPLE_DISTANCE (3 mm) and DUALVIS_STS_GOAL (0.05) change the STS_001 scene.
+//   DUALVIS_STS_SAMPLE_DISTANCE (3 mm), DUALVIS_STS_GOAL (0.05) and DUALVIS_STS_GTV_GOAL
+//   (0.03) change the STS_001 scene.
 #include "vtkDualVisibilityHistogramFilter.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTPhantomSource.h"
 #include "vtkVisibilityTransferFunctionOptimizer.h"
 #ifdef DUALVISIBILITY_HAVE_IO
 #include "vtkPETCTDICOMReader.h"
+#include "vtkRTStructureSetReader.h"
 #endif
 
 #include "dualvisBenchmark.h"
@@ -31,9 +37,11 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
+#include <vtkUnsignedShortArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
@@ -95,9 +103,36 @@ struct Scene
   vtkSmartPointer<vtkImageData> CT, PET;
   double Box[6];
   double FocalPoint[3], Distance, SampleDistance, UnitDistance, PETRange[2];
-  double ShareGoal;  // the lesion's share of all visible PET to reach
-  double SoftTissue; // the start opacity of fat to soft tissue (-100 to 300 HU)
+  double ShareGoal;                     // the lesion's share of all visible PET to reach
+  double SoftTissue;                    // the start opacity of fat to soft tissue (-100 to 300 HU)
+  vtkSmartPointer<vtkImageData> Labels; // the lesion as a structure (null: no "gtv" goals)
+  std::string GTV;                      // its name in the label map
+  double GTVShareGoal = 0.0;            // the GTV's share of all visible PET to reach
 };
+
+/// The phantom's thigh sarcoma (vtkPETCTPhantomSource: centre (-100, -25, 160), radii
+/// 38 x 35 x 45 mm) as label 1 on @a grid's points.
+vtkSmartPointer<vtkImageData> SarcomaLabels(vtkImageData* grid)
+{
+  const double centre[3] = { -100, -25, 160 }, radius[3] = { 38, 35, 45 };
+  auto labels = vtkSmartPointer<vtkImageData>::New();
+  labels->CopyStructure(grid);
+  vtkNew<vtkUnsignedShortArray> values;
+  values->SetName("Label");
+  values->SetNumberOfTuples(labels->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < labels->GetNumberOfPoints(); ++id)
+  {
+    double p[3], r = 0.0;
+    labels->GetPoint(id, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      r += (p[k] - centre[k]) * (p[k] - centre[k]) / (radius[k] * radius[k]);
+    }
+    values->SetValue(id, r <= 1.0 ? 1 : 0);
+  }
+  labels->GetPointData()->SetScalars(values);
+  return labels;
+}
 
 struct Measured
 {
@@ -128,7 +163,7 @@ void Report(const char* what, const Measured& m, double frame)
 }
 
 void Run(const Scene& s, int runs, int width, int height, const std::string& output,
-  const std::string& modes)
+  const std::string& modes, const std::string& goalKinds)
 {
   std::printf("%s: %d x %d window, sample distance %.1f mm, goal: PET SUV %.1f-%.1f in the box "
               ">= %.2f of all visible PET, CT -200..300 HU keeps >= 0.3\n",
@@ -196,65 +231,123 @@ void Run(const Scene& s, int runs, int width, int height, const std::string& out
   {
     GPU,
     GPUCoarse,
-    CPU
+    CPU,
+    TwoPass
   };
   const char* labels[] = { "GPU mapper, exact", "GPU mapper, coarse gradients (k = 2)",
-    "CPU reference" };
-  const char* names[] = { "gpu", "coarse", "cpu" };
+    "CPU reference", "GPU, two renders (baseline)" };
+  const char* names[] = { "gpu", "coarse", "cpu", "twopass" };
   const Mode imaged = modes.find("gpu") == std::string::npos ? CPU : GPU;
-  for (Mode mode : { GPU, GPUCoarse, CPU })
+  for (const char* kind : { "box", "gtv" })
   {
-    if (modes.find(names[mode]) == std::string::npos)
+    const bool gtv = std::string(kind) == "gtv";
+    if (goalKinds.find(kind) == std::string::npos || (gtv && !s.Labels))
     {
       continue;
     }
-    Measured m;
-    for (int run = 0; run < runs; ++run)
+    // The label map only for the GTV goals: the box goals' figures stay those without one.
+    mapper->SetLabelMap(gtv ? s.Labels.GetPointer() : nullptr);
+    reference->SetLabelMapData(gtv ? s.Labels.GetPointer() : nullptr);
+    if (gtv)
     {
-      OccludingCT(ctProperty, s.UnitDistance, s.SoftTissue); // the same start every run
-      vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
-      if (mode == CPU)
+      std::printf(" goal: PET SUV %.1f-%.1f inside %s >= %.2f of all visible PET, CT keeps 0.3\n",
+        s.PETRange[0], s.PETRange[1], s.GTV.c_str(), s.GTVShareGoal);
+    }
+    double gpuSeconds = 0.0;
+    for (Mode mode : { GPU, GPUCoarse, CPU, TwoPass })
+    {
+      if (modes.find(names[mode]) == std::string::npos || (gtv && mode == TwoPass))
       {
-        optimizer->SetReference(reference);
+        continue;
       }
-      else
+      Measured m;
+      for (int run = 0; run < runs; ++run)
       {
-        optimizer->SetRenderWindow(window);
-        optimizer->SetMapper(mapper);
+        OccludingCT(ctProperty, s.UnitDistance, s.SoftTissue); // the same start every run
+        vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+        if (mode == CPU)
+        {
+          optimizer->SetReference(reference);
+        }
+        else if (mode != TwoPass) // TwoPass: driven here, see below
+        {
+          optimizer->SetRenderWindow(window);
+          optimizer->SetMapper(mapper);
+          optimizer->SetCoarseImageSampleDistance(mode == GPUCoarse ? 2.0 : 1.0);
+        }
         optimizer->SetVolumeProperty(0, ctProperty);
-        optimizer->SetCoarseImageSampleDistance(mode == GPUCoarse ? 2.0 : 1.0);
+        // Points 1 to 5 (-300 HU to bone); air at -1000 HU stays transparent.
+        vtkNew<vtkIdList> points;
+        for (vtkIdType p = 1; p <= 5; ++p)
+        {
+          points->InsertNextId(p);
+        }
+        optimizer->SetOptimizedPoints(0, points);
+        const int lesion = optimizer->AddMinimumShareGoal(
+          1, s.PETRange[0], s.PETRange[1], !gtv, gtv ? s.GTVShareGoal : s.ShareGoal);
+        if (gtv)
+        {
+          optimizer->SetGoalStructure(lesion, s.GTV.c_str());
+        }
+        optimizer->AddKeepGoal(0, -200, 300, false, 0.3);
+        const auto start = std::chrono::steady_clock::now();
+        int renders = 0;
+        if (mode == TwoPass)
+        {
+          // The cost before one render served both: the whole view rendered with the ROI
+          // off, then the ROI render (whose table the optimiser reads).
+          optimizer->Initialize();
+          vtkNew<vtkTable> whole, inBox;
+          while (!optimizer->IsDone())
+          {
+            optimizer->ApplyNextOpacities();
+            mapper->SetROIEnabled(false);
+            window->Render();
+            whole->DeepCopy(mapper->GetHistogramTable());
+            mapper->SetROIEnabled(true);
+            window->Render();
+            inBox->DeepCopy(mapper->GetHistogramTable());
+            renders += 2;
+            optimizer->SetEvaluation(whole, inBox);
+          }
+          m.Met = optimizer->GetGoalsMet() && m.Met;
+        }
+        else
+        {
+          m.Met = optimizer->Optimize() && m.Met;
+          renders = optimizer->GetNumberOfRenders();
+        }
+        m.Seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        m.Iterations.push_back(optimizer->GetNumberOfIterations());
+        m.Renders.push_back(renders);
+        vtkTable* history = optimizer->GetHistoryTable();
+        m.Share.push_back(history->GetColumnByName(optimizer->GetGoalLabel(0).c_str())
+                            ->GetVariantValue(history->GetNumberOfRows() - 1)
+                            .ToDouble());
+        if (!output.empty() && run == 0 && mode == imaged)
+        {
+          const std::string name = s.Name + (gtv ? "_gtv" : "");
+          window->Render();
+          SaveWindow(window, fs::path(output) / (name + "_after.png"));
+          vtkNew<vtkDelimitedTextWriter> csv;
+          csv->SetFileName((fs::path(output) / (name + "_history.csv")).string().c_str());
+          csv->SetInputData(history);
+          csv->Write();
+          std::printf("  stop: %s\n", optimizer->GetStopReason());
+        }
       }
-      // Points 1 to 5 (-300 HU to bone); air at -1000 HU stays transparent.
-      vtkNew<vtkIdList> points;
-      for (vtkIdType p = 1; p <= 5; ++p)
+      Report(labels[mode], m, frame);
+      if (mode == GPU)
       {
-        points->InsertNextId(p);
+        gpuSeconds = Median(m.Seconds);
       }
-      optimizer->SetOptimizedPoints(0, points);
-      optimizer->AddMinimumShareGoal(1, s.PETRange[0], s.PETRange[1], true, s.ShareGoal);
-      optimizer->AddKeepGoal(0, -200, 300, false, 0.3);
-      const auto start = std::chrono::steady_clock::now();
-      m.Met = optimizer->Optimize() && m.Met;
-      m.Seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      m.Iterations.push_back(optimizer->GetNumberOfIterations());
-      m.Renders.push_back(optimizer->GetNumberOfRenders());
-      vtkTable* history = optimizer->GetHistoryTable();
-      m.Share.push_back(history->GetColumnByName(optimizer->GetGoalLabel(0).c_str())
-                          ->GetVariantValue(history->GetNumberOfRows() - 1)
-                          .ToDouble());
-      if (!output.empty() && run == 0 && mode == imaged)
+      else if (mode == TwoPass && gpuSeconds > 0.0)
       {
-        window->Render();
-        SaveWindow(window, fs::path(output) / (s.Name + "_after.png"));
-        vtkNew<vtkDelimitedTextWriter> csv;
-        csv->SetFileName((fs::path(output) / (s.Name + "_history.csv")).string().c_str());
-        csv->SetInputData(history);
-        csv->Write();
-        std::printf("  stop: %s\n", optimizer->GetStopReason());
+        std::printf(
+          "  one render per evaluation / two: %.2f of the time\n", gpuSeconds / Median(m.Seconds));
       }
     }
-    Report(labels[mode], m, frame);
   }
   std::fflush(stdout);
 }
@@ -264,7 +357,8 @@ void Run(const Scene& s, int runs, int width, int height, const std::string& out
 int main(int argc, char* argv[])
 {
   std::vector<std::string> positional;
-  std::string scenes = "phantom,sts", output, modes = "gpu,coarse,cpu";
+  std::string scenes = "phantom,sts", output, modes = "gpu,coarse,cpu,twopass",
+              goalKinds = "box,gtv";
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -275,6 +369,10 @@ int main(int argc, char* argv[])
     else if (arg.rfind("--modes=", 0) == 0)
     {
       modes = arg.substr(8);
+    }
+    else if (arg.rfind("--goals=", 0) == 0)
+    {
+      goalKinds = arg.substr(8);
     }
     else if (arg.rfind("--output=", 0) == 0)
     {
@@ -299,8 +397,11 @@ int main(int argc, char* argv[])
     phantom->Update();
     Scene s{ "phantom", vtkImageData::SafeDownCast(phantom->GetOutputDataObject(0)),
       vtkImageData::SafeDownCast(phantom->GetOutputDataObject(1)), { -145, -55, -65, 15, 110, 210 },
-      { 0, 0, 458 }, 1900, 4.0, 8.0, { 3, 20 }, 0.15, 0.9 };
-    Run(s, runs, width, height, output, modes);
+      { 0, 0, 458 }, 1900, 4.0, 8.0, { 3, 20 }, 0.15, 0.9, nullptr, std::string(), 0.0 };
+    s.Labels = SarcomaLabels(s.CT);
+    s.GTV = "label 1";
+    s.GTVShareGoal = 0.10;
+    Run(s, runs, width, height, output, modes, goalKinds);
   }
 #ifdef DUALVISIBILITY_HAVE_IO
   const fs::path study = fs::path(DUALVISIBILITY_DATA_DIR) / "STS_001";
@@ -335,7 +436,19 @@ int main(int argc, char* argv[])
     s.ShareGoal =
       std::getenv("DUALVIS_STS_GOAL") ? std::atof(std::getenv("DUALVIS_STS_GOAL")) : 0.05;
     s.SoftTissue = 0.2; // a soft-tissue shell: the thigh hides the tumour
-    Run(s, runs, width, height, output, modes);
+    const fs::path gtv = study / "RTSTRUCT" / "GTV_Mass_PET.dcm";
+    if (fs::is_regular_file(gtv))
+    {
+      vtkNew<vtkRTStructureSetReader> structures;
+      structures->SetFileName(gtv.string().c_str());
+      structures->SetReferenceGridData(s.CT);
+      structures->Update();
+      s.Labels = vtkImageData::SafeDownCast(structures->GetOutputDataObject(1));
+      s.GTV = "GTV_Mass_PET";
+      s.GTVShareGoal =
+        std::getenv("DUALVIS_STS_GTV_GOAL") ? std::atof(std::getenv("DUALVIS_STS_GTV_GOAL")) : 0.03;
+    }
+    Run(s, runs, width, height, output, modes, goalKinds);
   }
   else if (wants("sts"))
   {

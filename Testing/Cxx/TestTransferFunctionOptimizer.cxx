@@ -783,3 +783,30 @@ TEST(TransferFunctionOptimizer, LabelGoalBadInputNamesTheProblem)
   EXPECT_FALSE(byValue->SetGoalStructureLabel(0, 0));
   EXPECT_TRUE(messages->HasError("label 0 is not a structure")) << messages->Summary();
 }
+
+// Regression: with counted labels the table's "PET visibility" counts those labels only; the
+// whole view's goals and every share's denominator must read the "(whole view)" columns (the
+// optimiser read "PET visibility", so a share of the whole view was a share of the GTV).
+TEST(TransferFunctionOptimizer, CountedLabelsDoNotShrinkTheWholeView)
+{
+  OccludedGTV scene;
+  // Independent: the whole view's share of SUV 3-16, no counted labels, ROI off.
+  const double share = scene.Visibility(1, 3, 16, false) / scene.Visibility(1, -1e9, 1e9, false);
+  const int gtv[] = { 1 };
+  scene.Reference->SetCountedLabels(1, gtv);
+  for (bool roi : { false, true })
+  {
+    vtkNew<vtkVisibilityTransferFunctionOptimizer> optimizer;
+    optimizer->SetReference(scene.Reference);
+    optimizer->AddMinimumShareGoal(1, 3, 16, false, 0.01); // holds at the start
+    if (roi)
+    {
+      optimizer->AddMinimumShareGoal(1, -1e9, 1e9, true, 0.0); // the ROI render only
+    }
+    EXPECT_TRUE(optimizer->Optimize()) << optimizer->GetStopReason();
+    const std::vector<double> measured =
+      Column(optimizer->GetHistoryTable(), optimizer->GetGoalLabel(0));
+    ASSERT_EQ(measured.size(), 1u);
+    EXPECT_NEAR(measured[0], share, 1e-9) << (roi ? "ROI render" : "ROI off");
+  }
+}

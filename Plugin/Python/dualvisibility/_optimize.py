@@ -7,6 +7,9 @@ Color Map Editor and the Dual Visibility panel show, and one Edit > Undo takes i
         {"modality": "PET", "range": (3, 10), "in_roi": True, "at_least_share": 0.6},
         {"modality": "CT", "range": (-200, 300), "keep_at_least": 0.3}],
         max_iterations=20, csv_path="history.csv", plot_path="history.png")
+
+A goal with "label" ("GTV", or its label value) counts inside that structure of the display's
+label map (pv.set_label_map), read from the per-label columns of the same render.
 """
 import csv
 
@@ -57,6 +60,21 @@ def _write_back(prop, proxy):
 
 
 def _add_goal(optimizer, goal):
+    index = _add_goal_kind(optimizer, goal)
+    label = goal.get("label")
+    if label is None:
+        return index
+    if isinstance(label, bool) or not isinstance(label, (str, int)) or label in ("", 0):
+        raise ValueError("a goal's label must be a structure name or a label value of 1 or "
+                         "more, not %r" % (label,))
+    done = (optimizer.SetGoalStructure(index, label) if isinstance(label, str)
+            else optimizer.SetGoalStructureLabel(index, label))
+    if not done:
+        raise ValueError("cannot count goal %r inside label %r" % (goal, label))
+    return index
+
+
+def _add_goal_kind(optimizer, goal):
     kinds = [k for k in _GOAL_KINDS if k in goal]
     if len(kinds) != 1:
         raise ValueError("a goal needs exactly one of %s: %r" % (", ".join(_GOAL_KINDS), goal))
@@ -118,14 +136,17 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
     opacity function until the goals hold, rendering the display's view from its camera.
 
     goals: dicts with "modality" ("CT" or "PET"), "range" (low, high in HU or SUV), "in_roi"
-    (count inside the display's ROI box only; it must be on) and one of "at_least_share" /
+    (count inside the display's ROI box only; it must be on), "label" (count inside that
+    structure of the display's label map only, by name, e.g. "GTV", or label value; with
+    "in_roi": its part inside the box) and one of "at_least_share" /
     "at_most_share" (of all of that modality's visible values), "keep_at_least" (of its
     visibility at the start) or "distribution" (a target per bin), optionally "weight".
     optimize: the modalities whose opacities change; points: {"CT": [indices]} to change
     only those control points. penalty_weight is lambda (the price of leaving the start).
     Other keyword settings go to the optimiser by name (FiniteDifferenceStep, InitialStep,
     MinimumStep, Tolerance, Margin). on_progress(optimizer) is called after every render
-    pair; return True from it to cancel.
+    evaluation (one render, or two where a structure is counted whole and a goal counts
+    inside the box); return True from it to cancel.
 
     Returns a dict: goals_met, stop_reason, iterations, renders, start and best opacities,
     history (rows of {"iteration", "energy", <goal label>..., "renders", "seconds"}), and
@@ -153,6 +174,9 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
         optimizer.SetOptimizedPoints(_modality_index(name), ids)
     for goal in goals:
         _add_goal(optimizer, goal)
+        if goal.get("label") is not None and getattr(display, "LabelMap", None) is None:
+            raise ValueError("goal %r counts inside label %r, but the display has no label map "
+                             "(pv.set_label_map(display, source) first)" % (goal, goal["label"]))
     optimizer.SetMaximumIterations(int(max_iterations))
     optimizer.SetLambda(float(penalty_weight))
     optimizer.SetUseKullbackLeibler(bool(kullback_leibler))
@@ -192,6 +216,9 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
                 if m in chosen:
                     _write_back(props[m], proxies[m])
     simple.Render(view)
+    reason = optimizer.GetStopReason()
+    if "which the label map does not have" in reason:
+        raise ValueError("cannot optimise: " + reason)  # nothing changed: the start is kept
 
     history = pv.table_columns(optimizer.GetHistoryTable())
     columns = list(history)
