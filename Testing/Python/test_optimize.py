@@ -74,6 +74,9 @@ t.check(all(b < a for a, b in zip(energy, energy[1:])), "the energy rose: %s" % 
 t.check(progress == sorted(progress) and progress[-1] == result["renders"],
         "progress callback: %s" % progress[-3:])
 t.check(display.UseROI == 1, "the ROI switch was not restored")
+# The box goal's render has the whole view's columns: one render per evaluation, not two.
+t.check(result["renders"] == result["evaluations"], "%d renders for %d evaluations"
+        % (result["renders"], result["evaluations"]))
 
 points = list(display.ScalarOpacityFunction.Points)
 t.check(len(points) == len(start_points), "control points added or removed")

@@ -93,8 +93,9 @@ t.check(share1 >= GOAL_SHARE, "GTV share after %.4f under the goal" % share1)
 t.check(abs(share1 - result["history"][-1][result["goal_labels"][0]]) < 1e-9,
         "the history's last share %.6f is not a fresh render's %.6f"
         % (result["history"][-1][result["goal_labels"][0]], share1))
-evaluations = sum(1 for _ in result["history"])  # accepted points; renders counts them all
-t.check(result["renders"] >= evaluations, "renders %d" % result["renders"])
+t.check(result["renders"] == result["evaluations"] > result["iterations"],
+        "one render per evaluation: %d renders, %d evaluations"
+        % (result["renders"], result["evaluations"]))
 best = list(display.ScalarOpacityFunction.Points)
 
 # By label value: the same run.

@@ -144,13 +144,13 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
     optimize: the modalities whose opacities change; points: {"CT": [indices]} to change
     only those control points. penalty_weight is lambda (the price of leaving the start).
     Other keyword settings go to the optimiser by name (FiniteDifferenceStep, InitialStep,
-    MinimumStep, Tolerance, Margin). on_progress(optimizer) is called after every render
+    MinimumStep, Tolerance, Margin). on_progress(optimizer) is called after every
     evaluation (one render, or two where a structure is counted whole and a goal counts
     inside the box); return True from it to cancel.
 
-    Returns a dict: goals_met, stop_reason, iterations, renders, start and best opacities,
-    history (rows of {"iteration", "energy", <goal label>..., "renders", "seconds"}), and
-    writes the history to csv_path and its plot to plot_path."""
+    Returns a dict: goals_met, stop_reason, iterations, renders, evaluations, start and best
+    opacities, history (rows of {"iteration", "energy", <goal label>..., "renders",
+    "seconds"}), and writes the history to csv_path and its plot to plot_path."""
     view = view or simple.GetActiveView()
     from . import pv
     optimizer = vtkVisibilityTransferFunctionOptimizer()
@@ -235,7 +235,8 @@ def optimize_transfer_functions(display, goals, max_iterations=20, optimize=("CT
     count = optimizer.GetNumberOfVariables()
     return {"goals_met": optimizer.GetGoalsMet(), "stop_reason": optimizer.GetStopReason(),
             "iterations": optimizer.GetNumberOfIterations(),
-            "renders": optimizer.GetNumberOfRenders(), "goal_labels": labels,
+            "renders": optimizer.GetNumberOfRenders(),
+            "evaluations": optimizer.GetNumberOfEvaluations(), "goal_labels": labels,
             "start": [optimizer.GetStartOpacity(i) for i in range(count)],
             "best": [optimizer.GetBestOpacity(i) for i in range(count)], "history": rows}
 
