@@ -27,6 +27,7 @@
 
 #include "dualvisBenchmark.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
@@ -136,7 +137,7 @@ vtkSmartPointer<vtkImageData> SarcomaLabels(vtkImageData* grid)
 
 struct Measured
 {
-  std::vector<double> Seconds, Iterations, Renders, Share;
+  std::vector<double> Seconds, Iterations, Renders, Start, Share;
   bool Met = true;
 };
 
@@ -156,9 +157,9 @@ void Report(const char* what, const Measured& m, double frame)
 {
   const double seconds = Median(m.Seconds), iterations = Median(m.Iterations);
   std::printf("  %-34s %5.0f iterations %5.0f renders %8.2f s  %6.3f s/iteration = %5.1f "
-              "frames  share %.3f  goals %s\n",
+              "frames  share %.4f -> %.3f  goals %s\n",
     what, iterations, Median(m.Renders), seconds, iterations > 0 ? seconds / iterations : 0.0,
-    iterations > 0 ? seconds / iterations / frame : 0.0, Median(m.Share),
+    iterations > 0 ? seconds / iterations / frame : 0.0, Median(m.Start), Median(m.Share),
     m.Met ? "met" : "NOT MET");
 }
 
@@ -322,9 +323,9 @@ void Run(const Scene& s, int runs, int width, int height, const std::string& out
         m.Iterations.push_back(optimizer->GetNumberOfIterations());
         m.Renders.push_back(renders);
         vtkTable* history = optimizer->GetHistoryTable();
-        m.Share.push_back(history->GetColumnByName(optimizer->GetGoalLabel(0).c_str())
-                            ->GetVariantValue(history->GetNumberOfRows() - 1)
-                            .ToDouble());
+        vtkAbstractArray* share = history->GetColumnByName(optimizer->GetGoalLabel(0).c_str());
+        m.Start.push_back(share->GetVariantValue(0).ToDouble());
+        m.Share.push_back(share->GetVariantValue(history->GetNumberOfRows() - 1).ToDouble());
         if (!output.empty() && run == 0 && mode == imaged)
         {
           const std::string name = s.Name + (gtv ? "_gtv" : "");
