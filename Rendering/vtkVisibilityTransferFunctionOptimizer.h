@@ -11,6 +11,8 @@
  *                                                           // of all visible PET
  *     optimizer->AddKeepGoal(0, -1000, 300, false, 0.3);   // CT below 300 HU keeps >= 30 %
  *                                                           // of its visibility (bone: free)
+ *     int g = optimizer->AddMinimumShareGoal(1, 3, 10, false, 0.1);
+ *     optimizer->SetGoalStructure(g, "GTV");               // PET inside the label map's GTV
  *
  * or a full target distribution (AddDistributionGoal). The variables are the opacities at the
  * existing control points of the chosen modalities' scalar opacity functions (positions,
@@ -48,11 +50,12 @@
  * "seconds".
  *
  * Refused with an error naming the problem: a modality to optimise without volume property, a
- * mapper without window (or the reverse), ROI goals with the evaluator's ROI off, no goal, a
- * bad goal (modality, range, target, weight), no control point to optimise, a point index out
- * of range, an opacity outside [0, 1] or NaN at the start. An invalid histogram during the run
- * (empty table, InvalidReason, a column a goal needs missing) stops it with a warning, the
- * best opacities so far kept.
+ * mapper without window (or the reverse), ROI goals with the evaluator's ROI off, structure
+ * goals without a label map, no goal, a bad goal (modality, range, target, weight), no control
+ * point to optimise, a point index out of range, an opacity outside [0, 1] or NaN at the
+ * start. An invalid histogram during the run (empty table, InvalidReason, a column a goal
+ * needs missing, a structure the label map does not have) stops it with a warning, the best
+ * opacities so far kept.
  *
  * @sa vtkDualVisibilityVolumeMapper vtkDualVisibilityHistogramFilter
  */
