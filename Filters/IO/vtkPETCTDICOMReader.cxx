@@ -26,6 +26,7 @@
 #include <map>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 vtkStandardNewMacro(vtkPETCTDICOMReader);
 
@@ -504,6 +505,8 @@ int vtkPETCTDICOMReader::RequestInformation(
   info->Set(vtkDataObject::ORIGIN(), g.Origin, 3);
   info->Set(vtkDataObject::DIRECTION(), g.Direction, 9);
   vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+  // Piece requests (MPI ranks) are answered with sub-extents: each rank decodes its own slices.
+  info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -519,7 +522,28 @@ int vtkPETCTDICOMReader::RequestData(
     return 0;
   }
   const dualvis::dicom::SeriesGeometry& g = in.Geometry;
-  image->SetExtent(0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1);
+  // The requested extent (the whole series, or a piece's sub-extent), within the series.
+  int extent[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1 };
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int requested[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a] = std::max(extent[2 * a], requested[2 * a]);
+      extent[2 * a + 1] = std::min(extent[2 * a + 1], requested[2 * a + 1]);
+    }
+  }
+  const bool empty = extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
+  this->NumberOfDecodedSlices = 0;
+  if (empty)
+  {
+    // A piece with nothing in it (more pieces than slices): an empty image, no slice decoded.
+    extent[0] = extent[2] = extent[4] = 0;
+    extent[1] = extent[3] = extent[5] = -1;
+  }
+  image->SetExtent(extent);
   image->SetOrigin(g.Origin);
   image->SetSpacing(g.Spacing);
   image->SetDirectionMatrix(g.Direction);
@@ -544,30 +568,49 @@ int vtkPETCTDICOMReader::RequestData(
     scalars->SetName(in.Modality.empty() ? "Scalars" : in.Modality.c_str());
   }
 
-  const vtkIdType sliceSize = static_cast<vtkIdType>(g.Dimensions[0]) * g.Dimensions[1];
+  // Only the slices inside the extent are decoded; a slice cropped in x or y is decoded whole
+  // into a scratch buffer and its rows copied.
+  const int columns = g.Dimensions[0];
+  const vtkIdType sliceSize = static_cast<vtkIdType>(columns) * g.Dimensions[1];
+  const bool wholeSlices = extent[0] == 0 && extent[1] == columns - 1 && extent[2] == 0 &&
+    extent[3] == g.Dimensions[1] - 1;
+  const int rowLength = extent[1] - extent[0] + 1;
+  const vtkIdType outSliceSize = static_cast<vtkIdType>(rowLength) * (extent[3] - extent[2] + 1);
+  std::vector<float> scratch(wholeSlices || empty ? 0 : sliceSize);
   float* out = scalars->GetPointer(0);
-  const std::size_t count = g.Order.size();
-  for (std::size_t k = 0; k < count; ++k)
+  const int count = empty ? 0 : extent[5] - extent[4] + 1;
+  for (int k = 0; k < count; ++k)
   {
     if (this->GetAbortExecute())
     {
       image->Initialize();
       return 0;
     }
-    const SliceHeader& h = in.Slices[g.Order[k]];
-    const std::string error = dualvis::dicom::ReadSlicePixels(h, out + k * sliceSize);
+    const SliceHeader& h = in.Slices[g.Order[extent[4] + k]];
+    float* slice = out + k * outSliceSize;
+    const std::string error =
+      dualvis::dicom::ReadSlicePixels(h, wholeSlices ? slice : scratch.data());
     if (!error.empty())
     {
       vtkErrorMacro(<< error);
       image->Initialize();
       return 0;
     }
+    ++this->NumberOfDecodedSlices;
+    if (!wholeSlices)
+    {
+      for (int j = extent[2]; j <= extent[3]; ++j)
+      {
+        const float* row = scratch.data() + static_cast<vtkIdType>(j) * columns + extent[0];
+        std::copy_n(row, rowLength, slice + static_cast<vtkIdType>(j - extent[2]) * rowLength);
+      }
+    }
     this->UpdateProgress(0.2 + 0.8 * static_cast<double>(k + 1) / static_cast<double>(count));
   }
   if (suv)
   {
     const float factor = static_cast<float>(in.SUV.Factor);
-    float* end = out + sliceSize * static_cast<vtkIdType>(count);
+    float* end = out + outSliceSize * static_cast<vtkIdType>(count);
     std::transform(out, end, out, [factor](float v) { return v * factor; });
   }
 
@@ -592,6 +635,7 @@ int vtkPETCTDICOMReader::RequestData(
     positions->InsertNextValue(p);
   }
   fd->AddArray(positions);
+  AddDouble(fd, "DecodedSlices", this->NumberOfDecodedSlices);
   if (pet)
   {
     AddDouble(fd, "SUVFactor", in.SUV.Valid ? in.SUV.Factor : NaN);
@@ -628,4 +672,5 @@ void vtkPETCTDICOMReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InjectionDateTime: " << Str(this->InjectionDateTime) << "\n";
   os << indent << "ScanDateTime: " << Str(this->ScanDateTime) << "\n";
   os << indent << "SUVFactor: " << this->SUVFactor << "\n";
+  os << indent << "NumberOfDecodedSlices: " << this->NumberOfDecodedSlices << "\n";
 }

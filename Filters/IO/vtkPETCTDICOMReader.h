@@ -54,10 +54,15 @@
  *   error that names it, unless the value is set on the reader (PatientWeight, ...). The
  *   factor is in the field data ("SUVFactor") and from GetSUVFactor().
  *
+ * - Pieces: a piece request (MPI ranks; UPDATE_EXTENT narrower than the whole extent) is
+ *   answered with exactly that sub-extent, decoding only the slices inside its z range; the
+ *   header pass over every file (geometry, SUV) is the same as for a whole read, so origin,
+ *   spacing, direction and SUV scaling are those of the whole series.
+ *
  * Field data of the output: Modality, SeriesInstanceUID, StudyInstanceUID,
  * FrameOfReferenceUID, SeriesDescription, TransferSyntaxUID, Units, SliceGapMin, SliceGapMax,
- * SliceGapMean, SlicePositionMaxDeviation, SlicePositions, and for PET SUVFactor,
- * SUVNormalization, SUVDecayTime (s), SUVDecayedDose (Bq), SUVScanTimeSource.
+ * SliceGapMean, SlicePositionMaxDeviation, SlicePositions (the whole series'), DecodedSlices, and
+ * for PET SUVFactor, SUVNormalization, SUVDecayTime (s), SUVDecayedDose (Bq), SUVScanTimeSource.
  *
  * Progress events while headers are scanned and while slices are read.
  *
@@ -182,6 +187,11 @@ public:
   const char* GetModality();
   double GetSUVFactor() { return this->SUVFactor; }
   int GetNumberOfSlices();
+  /**
+   * Slices whose pixels the last update decoded: all of them for a whole read, only those
+   * inside a piece's z range for a piece request (also in the field data, "DecodedSlices").
+   */
+  vtkGetMacro(NumberOfDecodedSlices, int);
   /// Every series found: "UID (Modality, N slices, description)", most slices first.
   vtkStringArray* GetAvailableSeries() { return this->AvailableSeries; }
   ///@}
@@ -216,6 +226,7 @@ protected:
   char* ScanDateTime = nullptr;
   double SUVFactor;
   vtkStringArray* AvailableSeries;
+  int NumberOfDecodedSlices = 0;
 
 private:
   vtkPETCTDICOMReader(const vtkPETCTDICOMReader&) = delete;
