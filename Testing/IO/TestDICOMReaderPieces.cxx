@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -248,4 +249,57 @@ TEST(DICOMReaderPieces, STS001PETSplitsIntoPiecesOfTheWholeRead)
     CheckPieces(reader, whole, n);
   }
   EXPECT_TRUE(messages->Errors.empty()) << messages->Summary();
+}
+
+// Many pieces of a small series: the translator then splits x and y too (block mode), and
+// pieces cropped in x or y must still hold the whole read's values and decode only their
+// own slices.
+TEST(DICOMReaderPieces, ManyPiecesSplitInEveryAxisCoverTheSeries)
+{
+  const std::string folder = ScratchFolder("manypieces");
+  for (int k = 0; k < 5; ++k)
+  {
+    const std::string error =
+      WriteSlice((fs::path(folder) / ("IM" + std::to_string(k))).string(), CTSlice(k));
+    ASSERT_TRUE(error.empty()) << error;
+  }
+  vtkNew<vtkPETCTDICOMReader> reader;
+  reader->SetDirectoryName(folder.c_str());
+  vtkSmartPointer<vtkImageData> whole = ReadWhole(reader);
+  int dims[3];
+  whole->GetDimensions(dims);
+  const int n = 8;
+  std::vector<int> covered(static_cast<std::size_t>(whole->GetNumberOfPoints()), 0);
+  bool croppedInXOrY = false;
+  for (int p = 0; p < n; ++p)
+  {
+    reader->UpdatePiece(p, n, 0);
+    vtkImageData* piece = reader->GetOutput();
+    int e[6];
+    piece->GetExtent(e);
+    if (e[0] > e[1] || e[2] > e[3] || e[4] > e[5])
+    {
+      EXPECT_EQ(reader->GetNumberOfDecodedSlices(), 0) << "empty piece " << p;
+      continue;
+    }
+    croppedInXOrY = croppedInXOrY || e[1] - e[0] + 1 < dims[0] || e[3] - e[2] + 1 < dims[1];
+    EXPECT_EQ(reader->GetNumberOfDecodedSlices(), e[5] - e[4] + 1) << "piece " << p;
+    int mismatches = 0;
+    for (int k = e[4]; k <= e[5]; ++k)
+    {
+      for (int j = e[2]; j <= e[3]; ++j)
+      {
+        for (int i = e[0]; i <= e[1]; ++i)
+        {
+          mismatches += *static_cast<float*>(piece->GetScalarPointer(i, j, k)) !=
+            *static_cast<float*>(whole->GetScalarPointer(i, j, k));
+          ++covered[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))];
+        }
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << "piece " << p;
+  }
+  EXPECT_TRUE(croppedInXOrY) << "no piece was cropped in x or y: the test tests less";
+  EXPECT_EQ(std::count(covered.begin(), covered.end(), 0), 0) << "voxels in no piece";
+  fs::remove_all(folder);
 }
