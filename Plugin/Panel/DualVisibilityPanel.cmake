@@ -37,6 +37,8 @@ if (PARAVIEW_USE_QT)
   list(APPEND dualvisibility_panel_sources
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.h"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityOptimizationRun.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityOptimizationRun.h"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.h"
     # The GUI test (Testing/GUI), run only where DUALVISIBILITY_PANEL_TEST is set.
@@ -44,5 +46,6 @@ if (PARAVIEW_USE_QT)
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.h")
   set(dualvisibility_panel_libraries
     ParaView::pqComponents ParaView::pqCore
-    ParaView::RemotingServerManager ParaView::RemotingViews Qt5::Widgets)
+    ParaView::RemotingServerManager ParaView::RemotingViews Qt5::Widgets
+    DualVisibility::Rendering)
 endif ()

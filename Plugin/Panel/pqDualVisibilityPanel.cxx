@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanel.h"
 
+#include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanelTest.h"
 #include "pqDualVisibilityRangeSelector.h"
 
@@ -38,6 +39,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTimer>
@@ -225,6 +229,7 @@ void pqDualVisibilityPanel::constructor()
     }
     layout->addWidget(e.Group, 1);
   }
+  layout->addWidget(this->buildOptimizerGroup(body));
 
   auto* settings = new QGroupBox(tr("Histograms"), body);
   auto* form = new QFormLayout(settings);
@@ -514,12 +519,11 @@ void pqDualVisibilityPanel::releaseHistogramSource()
 }
 
 //-----------------------------------------------------------------------------
-void pqDualVisibilityPanel::updateHistograms()
+vtkSmartPointer<vtkTable> pqDualVisibilityPanel::fetchTable()
 {
-  this->UpdatePending = false;
   if (!this->HistogramSource)
   {
-    return;
+    return nullptr;
   }
   // The panel's own proxies are not the user's steps: Edit > Undo must not meet them.
   pqScopedUndoExclude notUndoable;
@@ -549,11 +553,23 @@ void pqDualVisibilityPanel::updateHistograms()
     auto* algorithm = vtkAlgorithm::SafeDownCast(fetcher->GetClientSideObject());
     fetched = algorithm ? vtkTable::SafeDownCast(algorithm->GetOutputDataObject(0)) : nullptr;
   }
-  this->Table = vtkSmartPointer<vtkTable>::New();
+  auto table = vtkSmartPointer<vtkTable>::New();
   if (fetched)
   {
-    this->Table->DeepCopy(fetched);
+    table->DeepCopy(fetched);
   }
+  return table;
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::updateHistograms()
+{
+  this->UpdatePending = false;
+  if (!this->HistogramSource)
+  {
+    return;
+  }
+  this->Table = this->fetchTable();
   ++this->Updates;
 
   // Modality names: the columns "<name> value", in the table's order (CT, then PET).
@@ -899,4 +915,176 @@ void pqDualVisibilityPanel::setNumberOfBins()
   {
     this->View->render();
   }
+}
+
+//-----------------------------------------------------------------------------
+QWidget* pqDualVisibilityPanel::buildOptimizerGroup(QWidget* parent)
+{
+  auto* group = new QGroupBox(tr("Make this range visible"), parent);
+  group->setObjectName("MakeVisibleGroup");
+  group->setToolTip(tr("Adjusts the CT opacities until the PET range picked above is at least "
+                       "the given share of all visible PET (inside the ROI box where it is "
+                       "on), while the CT keeps at least the given part of its visibility"));
+  auto* form = new QFormLayout(group);
+  this->GoalShare = new QDoubleSpinBox(group);
+  this->GoalShare->setObjectName("GoalShare");
+  this->GoalShare->setRange(0.01, 1.0);
+  this->GoalShare->setSingleStep(0.05);
+  this->GoalShare->setValue(0.6);
+  form->addRow(tr("PET range's share at least"), this->GoalShare);
+  this->KeepCT = new QDoubleSpinBox(group);
+  this->KeepCT->setObjectName("KeepCT");
+  this->KeepCT->setRange(0.0, 1.0);
+  this->KeepCT->setSingleStep(0.05);
+  this->KeepCT->setValue(0.3);
+  this->KeepCT->setToolTip(tr("The CT context keeps at least this part of its visibility at "
+                              "the start"));
+  form->addRow(tr("CT keeps at least"), this->KeepCT);
+  this->MaximumIterations = new QSpinBox(group);
+  this->MaximumIterations->setObjectName("MaximumIterations");
+  this->MaximumIterations->setRange(1, 1000);
+  this->MaximumIterations->setValue(10);
+  this->MaximumIterations->setToolTip(
+    tr("Accepted steps at most (each costs one render per CT control point, and more)"));
+  form->addRow(tr("Iterations at most"), this->MaximumIterations);
+
+  auto* row = new QHBoxLayout();
+  this->Run = new QPushButton(tr("Run"), group);
+  this->Run->setObjectName("RunOptimizer");
+  this->Cancel = new QPushButton(tr("Cancel"), group);
+  this->Cancel->setObjectName("CancelOptimizer");
+  this->Cancel->setEnabled(false);
+  this->Progress = new QProgressBar(group);
+  this->Progress->setObjectName("OptimizerProgress");
+  this->Progress->setRange(0, 100);
+  this->Progress->setValue(0);
+  row->addWidget(this->Run);
+  row->addWidget(this->Cancel);
+  row->addWidget(this->Progress, 1);
+  form->addRow(row);
+  QObject::connect(this->Run, &QPushButton::clicked, this, &pqDualVisibilityPanel::runOptimizer);
+  QObject::connect(
+    this->Cancel, &QPushButton::clicked, this, &pqDualVisibilityPanel::cancelOptimizer);
+
+  this->RunResult = new QLabel(group);
+  this->RunResult->setObjectName("OptimizerResult");
+  this->RunResult->setWordWrap(true);
+  form->addRow(this->RunResult);
+  this->History = new QPlainTextEdit(group);
+  this->History->setObjectName("OptimizerHistory");
+  this->History->setReadOnly(true);
+  this->History->setLineWrapMode(QPlainTextEdit::NoWrap);
+  this->History->setMaximumHeight(110);
+  this->History->setPlaceholderText(tr("History: energy and each goal per iteration"));
+  form->addRow(this->History);
+  return group;
+}
+
+//-----------------------------------------------------------------------------
+pqDualVisibilityOptimizationRun* pqDualVisibilityPanel::optimizationRun() const
+{
+  return this->OptimizationRun;
+}
+
+void pqDualVisibilityPanel::runOptimizer()
+{
+  vtkSMProxy* proxy = this->Representation ? this->Representation->getProxy() : nullptr;
+  if (this->OptimizationRun && this->OptimizationRun->isRunning())
+  {
+    return;
+  }
+  delete this->OptimizationRun;
+  pqView* view = this->View;
+  auto* run = new pqDualVisibilityOptimizationRun(
+    proxy, view,
+    [this, view]() -> vtkSmartPointer<vtkTable>
+    {
+      if (!view)
+      {
+        return nullptr;
+      }
+      view->forceRender(); // one render per evaluation, from the view's camera
+      return this->fetchTable();
+    },
+    this);
+  this->OptimizationRun = run;
+  QObject::connect(run, &pqDualVisibilityOptimizationRun::progressed, this,
+    &pqDualVisibilityPanel::optimizerProgressed);
+  QObject::connect(run, &pqDualVisibilityOptimizationRun::finished, this,
+    &pqDualVisibilityPanel::optimizerFinished);
+
+  pqDualVisibilityOptimizationRun::Goal goal;
+  goal.PETLow = this->RangeLow->value();
+  goal.PETHigh = this->RangeHigh->value();
+  goal.Share = this->GoalShare->value();
+  goal.KeepCT = this->KeepCT->value();
+  goal.MaximumIterations = this->MaximumIterations->value();
+  goal.CTName = this->Editors[CT].Name;
+  goal.PETName = this->Editors[PET].Name;
+  this->History->clear();
+  this->Progress->setValue(0);
+  if (!run->start(goal))
+  {
+    this->RunResult->setText(tr("Not run: %1").arg(run->stopReason()));
+    return;
+  }
+  this->RunResult->setText(tr("Running..."));
+  this->Run->setEnabled(false);
+  this->Cancel->setEnabled(true);
+}
+
+void pqDualVisibilityPanel::cancelOptimizer()
+{
+  if (this->OptimizationRun)
+  {
+    this->OptimizationRun->cancel();
+  }
+}
+
+void pqDualVisibilityPanel::optimizerProgressed(int iterations, double fraction)
+{
+  this->Progress->setValue(static_cast<int>(std::lround(100.0 * fraction)));
+  this->RunResult->setText(tr("Running: %n iteration(s)", "", iterations));
+  this->showHistory();
+}
+
+void pqDualVisibilityPanel::optimizerFinished()
+{
+  pqDualVisibilityOptimizationRun* run = this->OptimizationRun;
+  this->Run->setEnabled(true);
+  this->Cancel->setEnabled(false);
+  this->Progress->setValue(100);
+  if (run)
+  {
+    this->RunResult->setText((run->goalsMet() ? tr("Goals met (%1). Edit > Undo takes it back.")
+                                              : tr("Goals not met: %1. Edit > Undo takes it back."))
+                               .arg(run->stopReason()));
+  }
+  this->showHistory();
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::showHistory()
+{
+  // A text table: iteration, energy, then each goal's share or kept fraction.
+  vtkTable* history = this->OptimizationRun ? this->OptimizationRun->history() : nullptr;
+  if (!history)
+  {
+    this->History->clear();
+    return;
+  }
+  const QStringList labels = this->OptimizationRun->goalLabels();
+  QStringList lines;
+  lines << (QStringList{ "iter", "energy" } + labels).join("  |  ");
+  for (vtkIdType r = 0; r < history->GetNumberOfRows(); ++r)
+  {
+    QStringList cells;
+    for (const QString& name : QStringList{ "iteration", "energy" } + labels)
+    {
+      vtkDataArray* column = Column(history, name);
+      cells << (column ? Number(column->GetComponent(r, 0)) : QString("-"));
+    }
+    lines << cells.join("  |  ");
+  }
+  this->History->setPlainText(lines.join('\n'));
 }

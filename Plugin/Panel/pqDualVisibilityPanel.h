@@ -23,6 +23,12 @@
  * visibility and shares of the total. A warning says when the table notes that the ROI box
  * lies outside the view (it then counts 0), and "Rendering..." shows while the view renders.
  *
+ * "Make this range visible": the picked PET range becomes an optimiser goal (its share of all
+ * visible PET, inside the ROI box where it is on, at least a share; the CT keeps at least a
+ * fraction of its starting visibility); Run adjusts the CT opacities one render at a time
+ * (pqDualVisibilityOptimizationRun), with a progress bar, Cancel and the history per
+ * iteration; the result is one undo set.
+ *
  * Histogram settings, each a display property edited in an undo set: NumberOfBins, the
  * CT's and the PET's histogram range (CTHistogramRange, PETHistogramRange; "data range" is the
  * empty range 0 0) and the modality names (CTName, PETName).
@@ -48,7 +54,11 @@ class QDoubleSpinBox;
 class QLineEdit;
 class QGroupBox;
 class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
 class QSpinBox;
+class pqDualVisibilityOptimizationRun;
 class pqDataRepresentation;
 class pqTransferFunctionWidget;
 class pqView;
@@ -106,6 +116,8 @@ public:
   double wholeViewRangeVisibility() const { return this->WholeViewRangeVisibility; }
   /// How many renders of the view the panel saw begin (it shows "Rendering..." meanwhile).
   int rendersBegun() const { return this->RendersBegun; }
+  /// The last "Make this range visible" run (null before any): its goals, history, reason.
+  pqDualVisibilityOptimizationRun* optimizationRun() const;
 
 public Q_SLOTS:
   /// Shows @a repr (or nothing where it is not shown as Dual Visibility Volume).
@@ -125,6 +137,10 @@ private Q_SLOTS:
   void setModalityName(int modality);
   void renderBegan();
   void renderEnded();
+  void runOptimizer();
+  void cancelOptimizer();
+  void optimizerProgressed(int iterations, double fraction);
+  void optimizerFinished();
 
 private:
   Q_DISABLE_COPY(pqDualVisibilityPanel)
@@ -133,6 +149,10 @@ private:
   void setView(pqView* view);
 
   void refreshSettings(vtkSMProxy* proxy);
+  QWidget* buildOptimizerGroup(QWidget* parent);
+  /// Fetches the histogram table of the display's last render to the client.
+  vtkSmartPointer<vtkTable> fetchTable();
+  void showHistory();
 
   struct Editor
   {
@@ -160,6 +180,16 @@ private:
   QComboBox* Show = nullptr;
   QLabel* Warning = nullptr;
   QLabel* Busy = nullptr;
+  // "Make this range visible": the optimiser's goal, its run and its history.
+  QDoubleSpinBox* GoalShare = nullptr;
+  QDoubleSpinBox* KeepCT = nullptr;
+  QSpinBox* MaximumIterations = nullptr;
+  QPushButton* Run = nullptr;
+  QPushButton* Cancel = nullptr;
+  QProgressBar* Progress = nullptr;
+  QLabel* RunResult = nullptr;
+  QPlainTextEdit* History = nullptr;
+  QPointer<pqDualVisibilityOptimizationRun> OptimizationRun;
 
   QPointer<pqDataRepresentation> Representation;
   QPointer<pqView> View;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanelTest.h"
 
+#include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanel.h"
 #include "vtkDualVisibilityVolumeRepresentation.h"
 
@@ -46,6 +47,10 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMouseEvent>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTextStream>
 #include <QThread>
 #include <QTimer>
@@ -463,6 +468,7 @@ void pqDualVisibilityPanelTest::run()
   this->checkFractionSwitch(view);
   this->checkHistogramSettings(view, display);
   this->checkROIOutsideView(view, display);
+  this->checkMakeRangeVisible(view, display);
 
   // Screenshots: the panel, and the main window with the render view beside it.
   this->render(view);
@@ -645,6 +651,135 @@ void pqDualVisibilityPanelTest::checkROIOutsideView(pqView* view, vtkSMProxy* di
   this->render(view);
   this->check(panel->warning().isEmpty() && panel->totalVisibility(pqDualVisibilityPanel::PET) > 0,
     "without the ROI: no warning (" + panel->warning() + ")");
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkMakeRangeVisible(pqView* view, vtkSMProxy* display)
+{
+  // "Make this range visible" on SUV 3 to 10 (the tumour), 3 iterations: Run drives the
+  // optimiser on the CT opacity function; the result is one undo set.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* run = panel->findChild<QPushButton*>("RunOptimizer");
+  auto* cancel = panel->findChild<QPushButton*>("CancelOptimizer");
+  auto* share = panel->findChild<QDoubleSpinBox*>("GoalShare");
+  auto* keep = panel->findChild<QDoubleSpinBox*>("KeepCT");
+  auto* iterations = panel->findChild<QSpinBox*>("MaximumIterations");
+  auto* progress = panel->findChild<QProgressBar*>("OptimizerProgress");
+  auto* history = panel->findChild<QPlainTextEdit*>("OptimizerHistory");
+  auto* result = panel->findChild<QLabel*>("OptimizerResult");
+  vtkSMProxy* ctPWF = vtkSMPropertyHelper(display, "ScalarOpacityFunction").GetAsProxy();
+  pqUndoStack* undo = pqApplicationCore::instance()->getUndoStack();
+  if (!this->check(run && cancel && share && keep && iterations && progress && history && result &&
+          ctPWF && undo,
+        "the panel has the Make this range visible controls"))
+  {
+    return;
+  }
+  this->check(share->value() == 0.6 && keep->value() == 0.3,
+    QString("the goal's defaults: share 0.6, CT keeps 0.3 (%1, %2)")
+      .arg(share->value())
+      .arg(keep->value()));
+  panel->setPETRange(3.0, 10.0);
+  iterations->setValue(3);
+  this->render(view);
+  const double shareBefore = panel->rangeShare();
+  const std::vector<double> start = Points(ctPWF);
+  vtkSmartPointer<vtkImageData> before = Capture(view);
+  const int progressSeen = progress->value();
+
+  run->click();
+  pqDualVisibilityOptimizationRun* optimization = panel->optimizationRun();
+  if (!this->check(
+        optimization && optimization->isRunning() && cancel->isEnabled() && !run->isEnabled(),
+        "Run started the optimiser (Run disabled, Cancel enabled): " + result->text()))
+  {
+    return;
+  }
+  // Responsive: between the steps the event loop turns (this wait processes events).
+  int turns = 0;
+  QTimer counter;
+  QObject::connect(&counter, &QTimer::timeout, [&turns]() { ++turns; });
+  counter.start(0);
+  const bool ended = this->waitFor([&]() { return !optimization->isRunning(); }, 240000);
+  counter.stop();
+  this->check(ended, "the run ended within 240 s: " + optimization->stopReason());
+  this->check(turns > 1, QString("the event loop turned during the run (%1 times)").arg(turns));
+  this->Log << "  run: " + result->text();
+  this->check(!optimization->stopReason().isEmpty() && optimization->stopReason() != "running" &&
+      result->text().contains(optimization->stopReason()),
+    "the run ended with its reason, shown in the panel: " + optimization->stopReason());
+  this->check(progress->value() == 100 && progressSeen == 0,
+    QString("the progress bar went from %1 to 100 (%2)").arg(progressSeen).arg(progress->value()));
+
+  const std::vector<double> after = Points(ctPWF);
+  bool inUnitRange = after.size() == start.size();
+  bool samePositions = after.size() == start.size();
+  for (std::size_t i = 0; inUnitRange && i + 3 < after.size(); i += 4)
+  {
+    inUnitRange = inUnitRange && after[i + 1] >= 0.0 && after[i + 1] <= 1.0;
+    samePositions = samePositions && after[i] == start[i] && after[i + 2] == start[i + 2] &&
+      after[i + 3] == start[i + 3];
+  }
+  this->check(after != start && inUnitRange && samePositions,
+    "the CT opacities changed, within [0, 1], at the same positions: " + Join(start) + " -> " +
+      Join(after));
+
+  vtkTable* rows = optimization->history();
+  const QStringList labels = optimization->goalLabels();
+  const vtkIdType count = rows ? rows->GetNumberOfRows() : 0;
+  this->check(count >= 1 && labels.size() == 2 && rows->GetColumnByName("energy") &&
+      rows->GetColumnByName(labels[0].toUtf8().data()) &&
+      history->toPlainText().split('\n').size() == count + 1,
+    QString("the history has %1 row(s) (energy, %2), one line each in the panel")
+      .arg(count)
+      .arg(labels.join(", ")));
+  vtkDataArray* energy =
+    rows ? vtkDataArray::SafeDownCast(rows->GetColumnByName("energy")) : nullptr;
+  this->check(
+    energy && count >= 1 && energy->GetComponent(count - 1, 0) <= energy->GetComponent(0, 0),
+    QString("the energy did not rise (%1 -> %2)")
+      .arg(energy && count ? energy->GetComponent(0, 0) : -1)
+      .arg(energy && count ? energy->GetComponent(count - 1, 0) : -1));
+
+  // The goal's share in the history's last row is the share the panel reads from a render of
+  // the result (bins whose centre lies in 3 to 10 SUV over the PET total).
+  this->render(view);
+  vtkDataArray* goalShare = rows && !labels.isEmpty()
+    ? vtkDataArray::SafeDownCast(rows->GetColumnByName(labels[0].toUtf8().data()))
+    : nullptr;
+  const double logged = goalShare && count ? goalShare->GetComponent(count - 1, 0) : -1.0;
+  this->check(std::abs(logged - panel->rangeShare()) <= 1e-6 * std::max(1.0, logged),
+    QString("the history's last PET share %1 is the panel's readout after the run %2 (before: "
+            "%3)")
+      .arg(logged)
+      .arg(panel->rangeShare())
+      .arg(shareBefore));
+  vtkDataArray* kept = rows && labels.size() == 2
+    ? vtkDataArray::SafeDownCast(rows->GetColumnByName(labels[1].toUtf8().data()))
+    : nullptr;
+  const double keptLogged = kept && count ? kept->GetComponent(count - 1, 0) : -1.0;
+  this->check(optimization->goalsMet() == (logged >= 0.6 && keptLogged >= 0.3),
+    QString("goals met (%1) exactly where the PET share reached 0.6 (%2) and the CT kept 0.3 "
+            "(%3)")
+      .arg(optimization->goalsMet() ? "yes" : "no")
+      .arg(logged)
+      .arg(keptLogged));
+  vtkSmartPointer<vtkImageData> changed = Capture(view);
+  this->check(before && changed && !SameImage(before, changed), "the render changed");
+
+  // One undo set: undo restores the start opacities, redo the result.
+  this->check(undo->canUndo() && undo->undoLabel() == "Make PET range visible",
+    "the run is one step on the undo stack: " + undo->undoLabel());
+  undo->undo();
+  QCoreApplication::processEvents();
+  this->check(
+    Points(ctPWF) == start, "Edit > Undo restored the CT opacities: " + Join(Points(ctPWF)));
+  undo->redo();
+  QCoreApplication::processEvents();
+  this->check(Points(ctPWF) == after, "Edit > Redo gave the result back");
+  undo->undo();
+  QCoreApplication::processEvents();
+  this->render(view);
 }
 
 //-----------------------------------------------------------------------------
