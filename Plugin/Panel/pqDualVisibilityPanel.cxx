@@ -166,6 +166,23 @@ void pqDualVisibilityPanel::constructor()
       this->updateBars();
       this->updateReadouts();
     });
+  auto* structureRow = new QHBoxLayout();
+  structureRow->addWidget(new QLabel(tr("Structure"), body));
+  this->Structure = new QComboBox(body);
+  this->Structure->setObjectName("Structure");
+  this->Structure->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  this->Structure->addItem(tr("Whole histograms"));
+  this->Structure->setEnabled(false);
+  this->Structure->setToolTip(tr("With a label map: the structure whose visibility histograms "
+                                 "the bars, totals and PET range readout show"));
+  structureRow->addWidget(this->Structure, 1);
+  layout->addLayout(structureRow);
+  QObject::connect(this->Structure, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    [this]()
+    {
+      this->updateBars();
+      this->updateReadouts();
+    });
   this->Warning = new QLabel(body);
   this->Warning->setObjectName("Warning");
   this->Warning->setWordWrap(true);
@@ -584,25 +601,9 @@ void pqDualVisibilityPanel::updateHistograms()
   }
   for (int m = 0; m < 2; ++m)
   {
-    Editor& e = this->Editors[m];
-    vtkDataArray* visibility = Column(this->Table, e.Name + " visibility");
-    double total = 0.0;
-    vtkDataArray* stored = vtkDataArray::SafeDownCast(this->Table->GetFieldData()->GetAbstractArray(
-      (e.Name + " total visibility").toUtf8().data()));
-    if (stored && stored->GetNumberOfTuples() > 0)
-    {
-      total = stored->GetComponent(0, 0);
-    }
-    else if (visibility)
-    {
-      for (vtkIdType r = 0; r < visibility->GetNumberOfTuples(); ++r)
-      {
-        total += visibility->GetComponent(r, 0);
-      }
-    }
-    e.TotalVisibility = total;
-    e.Group->setTitle(QString("%1 (%2)").arg(e.Name, Units[m]));
+    this->Editors[m].Group->setTitle(QString("%1 (%2)").arg(this->Editors[m].Name, Units[m]));
   }
+  this->updateStructures();
   const QString outside = FieldString(this->Table, "ROIOutsideView");
   this->Warning->setText(outside.isEmpty() ? QString() : tr("Warning: %1.").arg(outside));
   this->Warning->setVisible(!outside.isEmpty());
@@ -618,7 +619,7 @@ void pqDualVisibilityPanel::updateBars()
   for (Editor& e : this->Editors)
   {
     vtkDataArray* values = Column(this->Table, e.Name + " value");
-    vtkDataArray* visibility = Column(this->Table, e.Name + shown);
+    vtkDataArray* visibility = Column(this->Table, e.Name + shown + this->structureSuffix());
     e.Bars = nullptr;
     if (e.OpacityProxy && values && visibility && values->GetNumberOfTuples() > 0)
     {
@@ -666,6 +667,29 @@ void pqDualVisibilityPanel::updateReadouts()
       ? QString::fromStdString(why->GetVariantValue(0).ToString())
       : tr("no histograms yet");
   }
+  // Totals of the shown histograms (the whole ones, or the structure's).
+  const QString suffix = this->structureSuffix();
+  for (Editor& e : this->Editors)
+  {
+    vtkDataArray* visibility = Column(this->Table, e.Name + " visibility" + suffix);
+    double total = 0.0;
+    vtkDataArray* stored = !this->Table
+      ? nullptr
+      : vtkDataArray::SafeDownCast(this->Table->GetFieldData()->GetAbstractArray(
+          (e.Name + " total visibility" + suffix).toUtf8().data()));
+    if (stored && stored->GetNumberOfTuples() > 0)
+    {
+      total = stored->GetComponent(0, 0);
+    }
+    else if (visibility)
+    {
+      for (vtkIdType r = 0; r < visibility->GetNumberOfTuples(); ++r)
+      {
+        total += visibility->GetComponent(r, 0);
+      }
+    }
+    e.TotalVisibility = e.OpacityProxy ? total : 0.0;
+  }
   const bool fractions = this->showsFractions();
   const double both = this->Editors[CT].TotalVisibility + this->Editors[PET].TotalVisibility;
   for (Editor& e : this->Editors)
@@ -695,7 +719,7 @@ void pqDualVisibilityPanel::updateReadouts()
   this->RangeShare = 0.0;
   this->WholeViewRangeVisibility = -1.0;
   vtkDataArray* values = Column(this->Table, pet.Name + " value");
-  vtkDataArray* visibility = Column(this->Table, pet.Name + " visibility");
+  vtkDataArray* visibility = Column(this->Table, pet.Name + " visibility" + suffix);
   if (!pet.OpacityProxy || !values || !visibility)
   {
     this->RangeReadout->setText(QString());
@@ -711,12 +735,16 @@ void pqDualVisibilityPanel::updateReadouts()
     return fractions ? tr("%1 % of %2 (visibility %3)").arg(percent, of, Number(absolute))
                      : tr("visibility %1, %2 % of %3").arg(Number(absolute), percent, of);
   };
-  QString text =
-    tr("%1 %2 to %3 %4: %5")
-      .arg(pet.Name, Number(low), Number(high), Units[PET],
-        figures(this->RangeVisibility, this->RangeShare, tr("the %1 total").arg(pet.Name)));
+  const QString of = suffix.isEmpty() ? tr("the %1 total").arg(pet.Name)
+                                      : tr("the %1 total of %2").arg(pet.Name, this->structure());
+  QString text = tr("%1 %2 to %3 %4%5: %6")
+                   .arg(pet.Name, Number(low), Number(high), Units[PET],
+                     suffix.isEmpty() ? QString() : tr(" in %1").arg(this->structure()),
+                     figures(this->RangeVisibility, this->RangeShare, of));
   // Whole-view columns (where an ROI restricts counting): the same range in the whole view.
-  if (vtkDataArray* whole = Column(this->Table, pet.Name + " visibility" + WholeView))
+  vtkDataArray* whole =
+    suffix.isEmpty() ? Column(this->Table, pet.Name + " visibility" + WholeView) : nullptr;
+  if (whole)
   {
     const double wholeTotal = Sum(whole);
     this->WholeViewRangeVisibility = Sum(whole, values, low, high);
@@ -726,6 +754,63 @@ void pqDualVisibilityPanel::updateReadouts()
                 tr("its %1 total").arg(pet.Name)));
   }
   this->RangeReadout->setText(text);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::updateStructures()
+{
+  // The label map's structures: the columns "<PET name> visibility [S]", in the table's order.
+  QStringList found;
+  const QString prefix = this->Editors[PET].Name + " visibility [";
+  for (vtkIdType c = 0; this->Table && c < this->Table->GetNumberOfColumns(); ++c)
+  {
+    const QString name = this->Table->GetColumnName(c);
+    if (name.startsWith(prefix) && name.endsWith("]"))
+    {
+      found << name.mid(prefix.size(), name.size() - prefix.size() - 1);
+    }
+  }
+  if (found == this->structures())
+  {
+    return;
+  }
+  const QString chosen = this->structure();
+  QSignalBlocker block(this->Structure); // one redraw, by the caller
+  while (this->Structure->count() > 1)
+  {
+    this->Structure->removeItem(1);
+  }
+  this->Structure->addItems(found);
+  const int index = found.indexOf(chosen);
+  this->Structure->setCurrentIndex(index < 0 ? 0 : index + 1); // gone: the whole histograms
+  this->Structure->setEnabled(!found.isEmpty());
+}
+
+QStringList pqDualVisibilityPanel::structures() const
+{
+  QStringList names;
+  for (int i = 1; i < this->Structure->count(); ++i)
+  {
+    names << this->Structure->itemText(i);
+  }
+  return names;
+}
+
+QString pqDualVisibilityPanel::structure() const
+{
+  return this->Structure->currentIndex() > 0 ? this->Structure->currentText() : QString();
+}
+
+void pqDualVisibilityPanel::setStructure(const QString& structure)
+{
+  const int index = this->structures().indexOf(structure);
+  this->Structure->setCurrentIndex(index < 0 ? 0 : index + 1);
+}
+
+QString pqDualVisibilityPanel::structureSuffix() const
+{
+  const QString name = this->structure();
+  return name.isEmpty() ? QString() : " [" + name + "]";
 }
 
 //-----------------------------------------------------------------------------

@@ -29,6 +29,9 @@
  * (pqDualVisibilityOptimizationRun), with a progress bar, Cancel and the history per
  * iteration; the result is one undo set.
  *
+ * With a label map, "Structure" picks whose histograms (the table's "... [S]" columns) the bars,
+ * totals and range readout show.
+ *
  * Histogram settings, each a display property edited in an undo set: NumberOfBins, the
  * CT's and the PET's histogram range (CTHistogramRange, PETHistogramRange; "data range" is the
  * empty range 0 0) and the modality names (CTName, PETName).
@@ -116,6 +119,11 @@ public:
   double wholeViewRangeVisibility() const { return this->WholeViewRangeVisibility; }
   /// How many renders of the view the panel saw begin (it shows "Rendering..." meanwhile).
   int rendersBegun() const { return this->RendersBegun; }
+  /// Structures of the label map (the table's "PET visibility [S]" columns), empty without
+  /// one; the one whose columns the bars and readouts use ("" for the whole histograms).
+  QStringList structures() const;
+  QString structure() const;
+  void setStructure(const QString& structure);
   /// The last "Make this range visible" run (null before any): its goals, history, reason.
   pqDualVisibilityOptimizationRun* optimizationRun() const;
 
@@ -149,6 +157,9 @@ private:
   void setView(pqView* view);
 
   void refreshSettings(vtkSMProxy* proxy);
+  void updateStructures();
+  /// " [S]" for structure S, "" for the whole histograms: the columns' suffix.
+  QString structureSuffix() const;
   QWidget* buildOptimizerGroup(QWidget* parent);
   /// Fetches the histogram table of the display's last render to the client.
   vtkSmartPointer<vtkTable> fetchTable();
@@ -178,6 +189,7 @@ private:
   QLabel* RangeReadout = nullptr;
   QSpinBox* Bins = nullptr;
   QComboBox* Show = nullptr;
+  QComboBox* Structure = nullptr;
   QLabel* Warning = nullptr;
   QLabel* Busy = nullptr;
   // "Make this range visible": the optimiser's goal, its run and its history.

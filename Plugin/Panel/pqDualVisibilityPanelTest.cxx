@@ -469,6 +469,8 @@ void pqDualVisibilityPanelTest::run()
   this->checkHistogramSettings(view, display);
   this->checkROIOutsideView(view, display);
   this->checkMakeRangeVisible(view, display);
+  this->checkCancel(view, display);
+  this->checkStructures(view, display);
 
   // Screenshots: the panel, and the main window with the render view beside it.
   this->render(view);
@@ -700,8 +702,11 @@ void pqDualVisibilityPanelTest::checkMakeRangeVisible(pqView* view, vtkSMProxy* 
   QTimer counter;
   QObject::connect(&counter, &QTimer::timeout, [&turns]() { ++turns; });
   counter.start(0);
+  QElapsedTimer clock;
+  clock.start();
   const bool ended = this->waitFor([&]() { return !optimization->isRunning(); }, 240000);
   counter.stop();
+  this->Log << QString("  the run took %1 s").arg(clock.elapsed() / 1000.0);
   this->check(ended, "the run ended within 240 s: " + optimization->stopReason());
   this->check(turns > 1, QString("the event loop turned during the run (%1 times)").arg(turns));
   this->Log << "  run: " + result->text();
@@ -780,6 +785,110 @@ void pqDualVisibilityPanelTest::checkMakeRangeVisible(pqView* view, vtkSMProxy* 
   undo->undo();
   QCoreApplication::processEvents();
   this->render(view);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkCancel(pqView* view, vtkSMProxy* display)
+{
+  // Cancel at once: the run stops before its first step, saying so, and keeps the opacities.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* run = panel->findChild<QPushButton*>("RunOptimizer");
+  auto* cancel = panel->findChild<QPushButton*>("CancelOptimizer");
+  vtkSMProxy* ctPWF = vtkSMPropertyHelper(display, "ScalarOpacityFunction").GetAsProxy();
+  if (!run || !cancel || !ctPWF)
+  {
+    return;
+  }
+  const std::vector<double> start = Points(ctPWF);
+  run->click();
+  cancel->click();
+  pqDualVisibilityOptimizationRun* optimization = panel->optimizationRun();
+  const bool ended =
+    optimization && this->waitFor([&]() { return !optimization->isRunning(); }, 60000);
+  this->check(ended && optimization->stopReason().contains("cancel") && run->isEnabled() &&
+      !cancel->isEnabled() && Points(ctPWF) == start,
+    "Cancel stopped the run (" + (optimization ? optimization->stopReason() : QString()) +
+      ") and kept the CT opacities");
+  this->render(view);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkStructures(pqView* view, vtkSMProxy* display)
+{
+  // The label map "StructureLabels" (labels 1 "uptake", 2 "high uptake" on the PET grid):
+  // the combo lists the table's structures; a structure's columns feed bars and readouts.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* combo = panel->findChild<QComboBox*>("Structure");
+  vtkSMProxy* labels = display->GetSessionProxyManager()->GetProxy("sources", "StructureLabels");
+  if (!this->check(combo && labels, "the Structure combo and the test's label map"))
+  {
+    return;
+  }
+  this->check(!combo->isEnabled() && panel->structures().isEmpty(),
+    "without a label map the combo offers the whole histograms only");
+  vtkSMPropertyHelper(display, "LabelMap").Set(labels);
+  display->UpdateVTKObjects();
+  this->render(view);
+  const QStringList structures = panel->structures();
+  this->check(
+    combo->isEnabled() && structures.contains("uptake") && structures.contains("high uptake"),
+    "with the label map the combo lists the structures: " + structures.join(", "));
+  panel->setPETRange(2.0, 12.0);
+  const double wholeRange = panel->rangeVisibility();
+  combo->setCurrentIndex(combo->findText("uptake"));
+  QCoreApplication::processEvents();
+  vtkTable* table = panel->histogramTable();
+  auto column = [table](const char* name)
+  {
+    std::vector<double> values;
+    vtkDataArray* array =
+      table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name)) : nullptr;
+    for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+    {
+      values.push_back(array->GetComponent(r, 0));
+    }
+    return values;
+  };
+  const std::vector<double> uptake = column("PET visibility [uptake]");
+  const std::vector<double> centres = column("PET value");
+  double inRange = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < uptake.size() && i < centres.size(); ++i)
+  {
+    total += uptake[i];
+    inRange += (centres[i] >= 2.0 && centres[i] <= 12.0) ? uptake[i] : 0.0;
+  }
+  vtkDataArray* stored = table ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray(
+                                   "PET total visibility [uptake]"))
+                               : nullptr;
+  auto* readout = panel->findChild<QLabel*>("PETRangeReadout");
+  this->check(panel->structure() == "uptake" && !uptake.empty() && total > 0 &&
+      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == uptake,
+    "uptake: the PET bars are the table's PET visibility [uptake]");
+  this->check(stored &&
+      panel->totalVisibility(pqDualVisibilityPanel::PET) == stored->GetComponent(0, 0) &&
+      std::abs(panel->rangeVisibility() - inRange) <= 1e-9 * std::max(1.0, inRange) &&
+      std::abs(panel->rangeShare() - inRange / total) <= 1e-6 && readout &&
+      readout->text().contains("in uptake"),
+    QString("uptake: the PET total is its field data (%1), the range SUV 2 to 12 reads its "
+            "sum %2 (panel %3; whole histograms %4), share %5: %6")
+      .arg(panel->totalVisibility(pqDualVisibilityPanel::PET))
+      .arg(inRange)
+      .arg(panel->rangeVisibility())
+      .arg(wholeRange)
+      .arg(panel->rangeShare())
+      .arg(readout ? readout->text() : QString()));
+  combo->setCurrentIndex(0);
+  QCoreApplication::processEvents();
+  this->check(Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == column("PET visibility") &&
+      panel->rangeVisibility() == wholeRange,
+    "back to the whole histograms: bars and readout as before");
+  combo->setCurrentIndex(combo->findText("uptake"));
+  vtkSMPropertyHelper(display, "LabelMap").RemoveAllValues();
+  display->UpdateVTKObjects();
+  this->render(view);
+  this->check(panel->structures().isEmpty() && panel->structure().isEmpty() &&
+      !combo->isEnabled() && panel->barTable(pqDualVisibilityPanel::PET),
+    "the label map removed: back to the whole histograms (" + panel->structures().join(", ") + ")");
 }
 
 //-----------------------------------------------------------------------------

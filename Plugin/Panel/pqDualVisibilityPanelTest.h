@@ -11,10 +11,10 @@
  * panel's pqTransferFunctionWidget, picks a PET range in the spin boxes, undoes and redoes the
  * edit, drags a PET point with the mouse; then the busy note, the absolute / share switch,
  * the PET histogram range and name (and their undo), and the warning for an ROI box behind
- * the camera; "Make this range visible" (Run, the optimiser's history, undo). It checks the
- * proxies, the histogram bars, the render and the readouts, writes `panel_test.log` (one line per
- * check, "ok" or "FAILED") and screenshots of the panel and of the main window into the folder,
- * then quits ParaView with 0 (all passed) or 1.
+ * the camera; "Make this range visible" (Run, the optimiser's history, undo, Cancel) and the
+ * "Structure" combo with a label map. It checks the proxies, the histogram bars, the render and the
+ * readouts, writes `panel_test.log` (one line per check, "ok" or "FAILED") and screenshots of the
+ * panel and of the main window into the folder, then quits ParaView with 0 (all passed) or 1.
  */
 #ifndef pqDualVisibilityPanelTest_h
 #define pqDualVisibilityPanelTest_h
@@ -49,6 +49,8 @@ private:
   void checkHistogramSettings(pqView* view, vtkSMProxy* display);
   void checkROIOutsideView(pqView* view, vtkSMProxy* display);
   void checkMakeRangeVisible(pqView* view, vtkSMProxy* display);
+  void checkCancel(pqView* view, vtkSMProxy* display);
+  void checkStructures(pqView* view, vtkSMProxy* display);
   bool check(bool condition, const QString& what);
   bool waitFor(const std::function<bool()>& condition, int milliseconds);
   void finish();

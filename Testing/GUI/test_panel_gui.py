@@ -5,7 +5,9 @@ DUALVISIBILITY_PANEL_TEST set, which makes the plugin's pqDualVisibilityPanelTes
 (Plugin/Panel) select the display, show the panel, move a PET opacity control point in the
 panel's pqTransferFunctionWidget, pick a PET range in its spin boxes, undo and redo, drag a
 point and Shift-drag a range with the mouse, switch bars and readouts to shares, set the PET
-histogram range and name in the panel, and move an ROI box behind the camera. It asserts
+histogram range and name in the panel, move an ROI box behind the camera, run "Make this
+range visible" (and cancel one), and give the display a label map ("StructureLabels", a
+Programmable Filter on the PET) to pick a structure. It asserts
 that the PET opacity function changed, that it is the proxy the Color Map Editor edits, that
 the panel's PET histogram and the render changed, that the range readout equals the
 representation table's sum over that range, and what each later step must change (the list
@@ -40,6 +42,34 @@ display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom,
 t.front_camera(view)
 simple.Render(view)
 remote = "--server" in sys.argv
+if not remote:
+    # A label map for the panel's "Structure" combo, in the state but not on the display: the
+    # in-application test gives it to the display late (LabelMap), so the earlier checks run
+    # without label columns. Labels on the PET grid: 1 where SUV 3 to 8, 2 above 8.
+    labels = simple.ProgrammableFilter(registrationName="StructureLabels",
+                                       Input=simple.OutputPort(phantom, 1))
+    labels.OutputDataSetType = "vtkImageData"
+    labels.Script = """
+import numpy
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
+pet = self.GetInputDataObject(0, 0)
+out = self.GetOutputDataObject(0)
+out.CopyStructure(pet)
+suv = dsa.WrapDataObject(pet).PointData["SUV"]
+label = (suv > 3).astype(numpy.int32) + (suv > 8).astype(numpy.int32)
+dsa.WrapDataObject(out).PointData.append(label, "Label")
+out.GetPointData().SetActiveScalars("Label")
+names, values = vtkStringArray(), vtkIntArray()
+names.SetName("LabelNames")
+values.SetName("LabelValues")
+for value, name in ((1, "uptake"), (2, "high uptake")):
+    names.InsertNextValue(name)
+    values.InsertNextValue(value)
+out.GetFieldData().AddArray(names)
+out.GetFieldData().AddArray(values)
+"""
+    labels.UpdatePipeline()
 output = os.path.join(t.OUTPUT, "panel_gui_server" if remote else "panel_gui")
 shutil.rmtree(output, ignore_errors=True)
 os.makedirs(output)
