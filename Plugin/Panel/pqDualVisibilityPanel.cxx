@@ -1138,7 +1138,7 @@ void pqDualVisibilityPanel::optimizerFinished()
   pqDualVisibilityOptimizationRun* run = this->OptimizationRun;
   this->Run->setEnabled(true);
   this->Cancel->setEnabled(false);
-  this->Progress->setValue(100);
+  // The bar stays where the last step left it: a cancelled run does not show 100 %.
   if (run)
   {
     this->RunResult->setText((run->goalsMet() ? tr("Goals met (%1). Edit > Undo takes it back.")

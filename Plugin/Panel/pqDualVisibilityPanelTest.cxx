@@ -809,6 +809,9 @@ void pqDualVisibilityPanelTest::checkCancel(pqView* view, vtkSMProxy* display)
       !cancel->isEnabled() && Points(ctPWF) == start,
     "Cancel stopped the run (" + (optimization ? optimization->stopReason() : QString()) +
       ") and kept the CT opacities");
+  auto* progress = panel->findChild<QProgressBar*>("OptimizerProgress");
+  this->check(progress && progress->value() == 0,
+    QString("... and its progress bar stayed at 0 (%1)").arg(progress ? progress->value() : -1));
   this->render(view);
 }
 
