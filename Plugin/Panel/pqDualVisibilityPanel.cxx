@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanel.h"
 
+#include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanelTest.h"
 #include "pqDualVisibilityRangeSelector.h"
 
@@ -38,6 +39,9 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTimer>
@@ -162,6 +166,23 @@ void pqDualVisibilityPanel::constructor()
       this->updateBars();
       this->updateReadouts();
     });
+  auto* structureRow = new QHBoxLayout();
+  structureRow->addWidget(new QLabel(tr("Structure"), body));
+  this->Structure = new QComboBox(body);
+  this->Structure->setObjectName("Structure");
+  this->Structure->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  this->Structure->addItem(tr("Whole histograms"));
+  this->Structure->setEnabled(false);
+  this->Structure->setToolTip(tr("With a label map: the structure whose visibility histograms "
+                                 "the bars, totals and PET range readout show"));
+  structureRow->addWidget(this->Structure, 1);
+  layout->addLayout(structureRow);
+  QObject::connect(this->Structure, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    [this]()
+    {
+      this->updateBars();
+      this->updateReadouts();
+    });
   this->Warning = new QLabel(body);
   this->Warning->setObjectName("Warning");
   this->Warning->setWordWrap(true);
@@ -225,6 +246,7 @@ void pqDualVisibilityPanel::constructor()
     }
     layout->addWidget(e.Group, 1);
   }
+  layout->addWidget(this->buildOptimizerGroup(body));
 
   auto* settings = new QGroupBox(tr("Histograms"), body);
   auto* form = new QFormLayout(settings);
@@ -514,12 +536,11 @@ void pqDualVisibilityPanel::releaseHistogramSource()
 }
 
 //-----------------------------------------------------------------------------
-void pqDualVisibilityPanel::updateHistograms()
+vtkSmartPointer<vtkTable> pqDualVisibilityPanel::fetchTable()
 {
-  this->UpdatePending = false;
   if (!this->HistogramSource)
   {
-    return;
+    return nullptr;
   }
   // The panel's own proxies are not the user's steps: Edit > Undo must not meet them.
   pqScopedUndoExclude notUndoable;
@@ -549,11 +570,23 @@ void pqDualVisibilityPanel::updateHistograms()
     auto* algorithm = vtkAlgorithm::SafeDownCast(fetcher->GetClientSideObject());
     fetched = algorithm ? vtkTable::SafeDownCast(algorithm->GetOutputDataObject(0)) : nullptr;
   }
-  this->Table = vtkSmartPointer<vtkTable>::New();
+  auto table = vtkSmartPointer<vtkTable>::New();
   if (fetched)
   {
-    this->Table->DeepCopy(fetched);
+    table->DeepCopy(fetched);
   }
+  return table;
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::updateHistograms()
+{
+  this->UpdatePending = false;
+  if (!this->HistogramSource)
+  {
+    return;
+  }
+  this->Table = this->fetchTable();
   ++this->Updates;
 
   // Modality names: the columns "<name> value", in the table's order (CT, then PET).
@@ -568,25 +601,9 @@ void pqDualVisibilityPanel::updateHistograms()
   }
   for (int m = 0; m < 2; ++m)
   {
-    Editor& e = this->Editors[m];
-    vtkDataArray* visibility = Column(this->Table, e.Name + " visibility");
-    double total = 0.0;
-    vtkDataArray* stored = vtkDataArray::SafeDownCast(this->Table->GetFieldData()->GetAbstractArray(
-      (e.Name + " total visibility").toUtf8().data()));
-    if (stored && stored->GetNumberOfTuples() > 0)
-    {
-      total = stored->GetComponent(0, 0);
-    }
-    else if (visibility)
-    {
-      for (vtkIdType r = 0; r < visibility->GetNumberOfTuples(); ++r)
-      {
-        total += visibility->GetComponent(r, 0);
-      }
-    }
-    e.TotalVisibility = total;
-    e.Group->setTitle(QString("%1 (%2)").arg(e.Name, Units[m]));
+    this->Editors[m].Group->setTitle(QString("%1 (%2)").arg(this->Editors[m].Name, Units[m]));
   }
+  this->updateStructures();
   const QString outside = FieldString(this->Table, "ROIOutsideView");
   this->Warning->setText(outside.isEmpty() ? QString() : tr("Warning: %1.").arg(outside));
   this->Warning->setVisible(!outside.isEmpty());
@@ -602,7 +619,7 @@ void pqDualVisibilityPanel::updateBars()
   for (Editor& e : this->Editors)
   {
     vtkDataArray* values = Column(this->Table, e.Name + " value");
-    vtkDataArray* visibility = Column(this->Table, e.Name + shown);
+    vtkDataArray* visibility = Column(this->Table, e.Name + shown + this->structureSuffix());
     e.Bars = nullptr;
     if (e.OpacityProxy && values && visibility && values->GetNumberOfTuples() > 0)
     {
@@ -650,6 +667,29 @@ void pqDualVisibilityPanel::updateReadouts()
       ? QString::fromStdString(why->GetVariantValue(0).ToString())
       : tr("no histograms yet");
   }
+  // Totals of the shown histograms (the whole ones, or the structure's).
+  const QString suffix = this->structureSuffix();
+  for (Editor& e : this->Editors)
+  {
+    vtkDataArray* visibility = Column(this->Table, e.Name + " visibility" + suffix);
+    double total = 0.0;
+    vtkDataArray* stored = !this->Table
+      ? nullptr
+      : vtkDataArray::SafeDownCast(this->Table->GetFieldData()->GetAbstractArray(
+          (e.Name + " total visibility" + suffix).toUtf8().data()));
+    if (stored && stored->GetNumberOfTuples() > 0)
+    {
+      total = stored->GetComponent(0, 0);
+    }
+    else if (visibility)
+    {
+      for (vtkIdType r = 0; r < visibility->GetNumberOfTuples(); ++r)
+      {
+        total += visibility->GetComponent(r, 0);
+      }
+    }
+    e.TotalVisibility = e.OpacityProxy ? total : 0.0;
+  }
   const bool fractions = this->showsFractions();
   const double both = this->Editors[CT].TotalVisibility + this->Editors[PET].TotalVisibility;
   for (Editor& e : this->Editors)
@@ -679,7 +719,7 @@ void pqDualVisibilityPanel::updateReadouts()
   this->RangeShare = 0.0;
   this->WholeViewRangeVisibility = -1.0;
   vtkDataArray* values = Column(this->Table, pet.Name + " value");
-  vtkDataArray* visibility = Column(this->Table, pet.Name + " visibility");
+  vtkDataArray* visibility = Column(this->Table, pet.Name + " visibility" + suffix);
   if (!pet.OpacityProxy || !values || !visibility)
   {
     this->RangeReadout->setText(QString());
@@ -695,12 +735,16 @@ void pqDualVisibilityPanel::updateReadouts()
     return fractions ? tr("%1 % of %2 (visibility %3)").arg(percent, of, Number(absolute))
                      : tr("visibility %1, %2 % of %3").arg(Number(absolute), percent, of);
   };
-  QString text =
-    tr("%1 %2 to %3 %4: %5")
-      .arg(pet.Name, Number(low), Number(high), Units[PET],
-        figures(this->RangeVisibility, this->RangeShare, tr("the %1 total").arg(pet.Name)));
+  const QString of = suffix.isEmpty() ? tr("the %1 total").arg(pet.Name)
+                                      : tr("the %1 total of %2").arg(pet.Name, this->structure());
+  QString text = tr("%1 %2 to %3 %4%5: %6")
+                   .arg(pet.Name, Number(low), Number(high), Units[PET],
+                     suffix.isEmpty() ? QString() : tr(" in %1").arg(this->structure()),
+                     figures(this->RangeVisibility, this->RangeShare, of));
   // Whole-view columns (where an ROI restricts counting): the same range in the whole view.
-  if (vtkDataArray* whole = Column(this->Table, pet.Name + " visibility" + WholeView))
+  vtkDataArray* whole =
+    suffix.isEmpty() ? Column(this->Table, pet.Name + " visibility" + WholeView) : nullptr;
+  if (whole)
   {
     const double wholeTotal = Sum(whole);
     this->WholeViewRangeVisibility = Sum(whole, values, low, high);
@@ -710,6 +754,63 @@ void pqDualVisibilityPanel::updateReadouts()
                 tr("its %1 total").arg(pet.Name)));
   }
   this->RangeReadout->setText(text);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::updateStructures()
+{
+  // The label map's structures: the columns "<PET name> visibility [S]", in the table's order.
+  QStringList found;
+  const QString prefix = this->Editors[PET].Name + " visibility [";
+  for (vtkIdType c = 0; this->Table && c < this->Table->GetNumberOfColumns(); ++c)
+  {
+    const QString name = this->Table->GetColumnName(c);
+    if (name.startsWith(prefix) && name.endsWith("]"))
+    {
+      found << name.mid(prefix.size(), name.size() - prefix.size() - 1);
+    }
+  }
+  if (found == this->structures())
+  {
+    return;
+  }
+  const QString chosen = this->structure();
+  QSignalBlocker block(this->Structure); // one redraw, by the caller
+  while (this->Structure->count() > 1)
+  {
+    this->Structure->removeItem(1);
+  }
+  this->Structure->addItems(found);
+  const int index = found.indexOf(chosen);
+  this->Structure->setCurrentIndex(index < 0 ? 0 : index + 1); // gone: the whole histograms
+  this->Structure->setEnabled(!found.isEmpty());
+}
+
+QStringList pqDualVisibilityPanel::structures() const
+{
+  QStringList names;
+  for (int i = 1; i < this->Structure->count(); ++i)
+  {
+    names << this->Structure->itemText(i);
+  }
+  return names;
+}
+
+QString pqDualVisibilityPanel::structure() const
+{
+  return this->Structure->currentIndex() > 0 ? this->Structure->currentText() : QString();
+}
+
+void pqDualVisibilityPanel::setStructure(const QString& structure)
+{
+  const int index = this->structures().indexOf(structure);
+  this->Structure->setCurrentIndex(index < 0 ? 0 : index + 1);
+}
+
+QString pqDualVisibilityPanel::structureSuffix() const
+{
+  const QString name = this->structure();
+  return name.isEmpty() ? QString() : " [" + name + "]";
 }
 
 //-----------------------------------------------------------------------------
@@ -899,4 +1000,176 @@ void pqDualVisibilityPanel::setNumberOfBins()
   {
     this->View->render();
   }
+}
+
+//-----------------------------------------------------------------------------
+QWidget* pqDualVisibilityPanel::buildOptimizerGroup(QWidget* parent)
+{
+  auto* group = new QGroupBox(tr("Make this range visible"), parent);
+  group->setObjectName("MakeVisibleGroup");
+  group->setToolTip(tr("Adjusts the CT opacities until the PET range picked above is at least "
+                       "the given share of all visible PET (inside the ROI box where it is "
+                       "on), while the CT keeps at least the given part of its visibility"));
+  auto* form = new QFormLayout(group);
+  this->GoalShare = new QDoubleSpinBox(group);
+  this->GoalShare->setObjectName("GoalShare");
+  this->GoalShare->setRange(0.01, 1.0);
+  this->GoalShare->setSingleStep(0.05);
+  this->GoalShare->setValue(0.6);
+  form->addRow(tr("PET range's share at least"), this->GoalShare);
+  this->KeepCT = new QDoubleSpinBox(group);
+  this->KeepCT->setObjectName("KeepCT");
+  this->KeepCT->setRange(0.0, 1.0);
+  this->KeepCT->setSingleStep(0.05);
+  this->KeepCT->setValue(0.3);
+  this->KeepCT->setToolTip(tr("The CT context keeps at least this part of its visibility at "
+                              "the start"));
+  form->addRow(tr("CT keeps at least"), this->KeepCT);
+  this->MaximumIterations = new QSpinBox(group);
+  this->MaximumIterations->setObjectName("MaximumIterations");
+  this->MaximumIterations->setRange(1, 1000);
+  this->MaximumIterations->setValue(10);
+  this->MaximumIterations->setToolTip(
+    tr("Accepted steps at most (each costs one render per CT control point, and more)"));
+  form->addRow(tr("Iterations at most"), this->MaximumIterations);
+
+  auto* row = new QHBoxLayout();
+  this->Run = new QPushButton(tr("Run"), group);
+  this->Run->setObjectName("RunOptimizer");
+  this->Cancel = new QPushButton(tr("Cancel"), group);
+  this->Cancel->setObjectName("CancelOptimizer");
+  this->Cancel->setEnabled(false);
+  this->Progress = new QProgressBar(group);
+  this->Progress->setObjectName("OptimizerProgress");
+  this->Progress->setRange(0, 100);
+  this->Progress->setValue(0);
+  row->addWidget(this->Run);
+  row->addWidget(this->Cancel);
+  row->addWidget(this->Progress, 1);
+  form->addRow(row);
+  QObject::connect(this->Run, &QPushButton::clicked, this, &pqDualVisibilityPanel::runOptimizer);
+  QObject::connect(
+    this->Cancel, &QPushButton::clicked, this, &pqDualVisibilityPanel::cancelOptimizer);
+
+  this->RunResult = new QLabel(group);
+  this->RunResult->setObjectName("OptimizerResult");
+  this->RunResult->setWordWrap(true);
+  form->addRow(this->RunResult);
+  this->History = new QPlainTextEdit(group);
+  this->History->setObjectName("OptimizerHistory");
+  this->History->setReadOnly(true);
+  this->History->setLineWrapMode(QPlainTextEdit::NoWrap);
+  this->History->setMaximumHeight(110);
+  this->History->setPlaceholderText(tr("History: energy and each goal per iteration"));
+  form->addRow(this->History);
+  return group;
+}
+
+//-----------------------------------------------------------------------------
+pqDualVisibilityOptimizationRun* pqDualVisibilityPanel::optimizationRun() const
+{
+  return this->OptimizationRun;
+}
+
+void pqDualVisibilityPanel::runOptimizer()
+{
+  vtkSMProxy* proxy = this->Representation ? this->Representation->getProxy() : nullptr;
+  if (this->OptimizationRun && this->OptimizationRun->isRunning())
+  {
+    return;
+  }
+  delete this->OptimizationRun;
+  pqView* view = this->View;
+  auto* run = new pqDualVisibilityOptimizationRun(
+    proxy, view,
+    [this, view]() -> vtkSmartPointer<vtkTable>
+    {
+      if (!view)
+      {
+        return nullptr;
+      }
+      view->forceRender(); // one render per evaluation, from the view's camera
+      return this->fetchTable();
+    },
+    this);
+  this->OptimizationRun = run;
+  QObject::connect(run, &pqDualVisibilityOptimizationRun::progressed, this,
+    &pqDualVisibilityPanel::optimizerProgressed);
+  QObject::connect(run, &pqDualVisibilityOptimizationRun::finished, this,
+    &pqDualVisibilityPanel::optimizerFinished);
+
+  pqDualVisibilityOptimizationRun::Goal goal;
+  goal.PETLow = this->RangeLow->value();
+  goal.PETHigh = this->RangeHigh->value();
+  goal.Share = this->GoalShare->value();
+  goal.KeepCT = this->KeepCT->value();
+  goal.MaximumIterations = this->MaximumIterations->value();
+  goal.CTName = this->Editors[CT].Name;
+  goal.PETName = this->Editors[PET].Name;
+  this->History->clear();
+  this->Progress->setValue(0);
+  if (!run->start(goal))
+  {
+    this->RunResult->setText(tr("Not run: %1").arg(run->stopReason()));
+    return;
+  }
+  this->RunResult->setText(tr("Running..."));
+  this->Run->setEnabled(false);
+  this->Cancel->setEnabled(true);
+}
+
+void pqDualVisibilityPanel::cancelOptimizer()
+{
+  if (this->OptimizationRun)
+  {
+    this->OptimizationRun->cancel();
+  }
+}
+
+void pqDualVisibilityPanel::optimizerProgressed(int iterations, double fraction)
+{
+  this->Progress->setValue(static_cast<int>(std::lround(100.0 * fraction)));
+  this->RunResult->setText(tr("Running: %n iteration(s)", "", iterations));
+  this->showHistory();
+}
+
+void pqDualVisibilityPanel::optimizerFinished()
+{
+  pqDualVisibilityOptimizationRun* run = this->OptimizationRun;
+  this->Run->setEnabled(true);
+  this->Cancel->setEnabled(false);
+  // The bar stays where the last step left it: a cancelled run does not show 100 %.
+  if (run)
+  {
+    this->RunResult->setText((run->goalsMet() ? tr("Goals met (%1). Edit > Undo takes it back.")
+                                              : tr("Goals not met: %1. Edit > Undo takes it back."))
+                               .arg(run->stopReason()));
+  }
+  this->showHistory();
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::showHistory()
+{
+  // A text table: iteration, energy, then each goal's share or kept fraction.
+  vtkTable* history = this->OptimizationRun ? this->OptimizationRun->history() : nullptr;
+  if (!history)
+  {
+    this->History->clear();
+    return;
+  }
+  const QStringList labels = this->OptimizationRun->goalLabels();
+  QStringList lines;
+  lines << (QStringList{ "iter", "energy" } + labels).join("  |  ");
+  for (vtkIdType r = 0; r < history->GetNumberOfRows(); ++r)
+  {
+    QStringList cells;
+    for (const QString& name : QStringList{ "iteration", "energy" } + labels)
+    {
+      vtkDataArray* column = Column(history, name);
+      cells << (column ? Number(column->GetComponent(r, 0)) : QString("-"));
+    }
+    lines << cells.join("  |  ");
+  }
+  this->History->setPlainText(lines.join('\n'));
 }

@@ -23,6 +23,15 @@
  * visibility and shares of the total. A warning says when the table notes that the ROI box
  * lies outside the view (it then counts 0), and "Rendering..." shows while the view renders.
  *
+ * "Make this range visible": the picked PET range becomes an optimiser goal (its share of all
+ * visible PET, inside the ROI box where it is on, at least a share; the CT keeps at least a
+ * fraction of its starting visibility); Run adjusts the CT opacities one render at a time
+ * (pqDualVisibilityOptimizationRun), with a progress bar, Cancel and the history per
+ * iteration; the result is one undo set.
+ *
+ * With a label map, "Structure" picks whose histograms (the table's "... [S]" columns) the bars,
+ * totals and range readout show.
+ *
  * Histogram settings, each a display property edited in an undo set: NumberOfBins, the
  * CT's and the PET's histogram range (CTHistogramRange, PETHistogramRange; "data range" is the
  * empty range 0 0) and the modality names (CTName, PETName).
@@ -48,7 +57,11 @@ class QDoubleSpinBox;
 class QLineEdit;
 class QGroupBox;
 class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
 class QSpinBox;
+class pqDualVisibilityOptimizationRun;
 class pqDataRepresentation;
 class pqTransferFunctionWidget;
 class pqView;
@@ -106,6 +119,13 @@ public:
   double wholeViewRangeVisibility() const { return this->WholeViewRangeVisibility; }
   /// How many renders of the view the panel saw begin (it shows "Rendering..." meanwhile).
   int rendersBegun() const { return this->RendersBegun; }
+  /// Structures of the label map (the table's "PET visibility [S]" columns), empty without
+  /// one; the one whose columns the bars and readouts use ("" for the whole histograms).
+  QStringList structures() const;
+  QString structure() const;
+  void setStructure(const QString& structure);
+  /// The last "Make this range visible" run (null before any): its goals, history, reason.
+  pqDualVisibilityOptimizationRun* optimizationRun() const;
 
 public Q_SLOTS:
   /// Shows @a repr (or nothing where it is not shown as Dual Visibility Volume).
@@ -125,6 +145,10 @@ private Q_SLOTS:
   void setModalityName(int modality);
   void renderBegan();
   void renderEnded();
+  void runOptimizer();
+  void cancelOptimizer();
+  void optimizerProgressed(int iterations, double fraction);
+  void optimizerFinished();
 
 private:
   Q_DISABLE_COPY(pqDualVisibilityPanel)
@@ -133,6 +157,13 @@ private:
   void setView(pqView* view);
 
   void refreshSettings(vtkSMProxy* proxy);
+  void updateStructures();
+  /// " [S]" for structure S, "" for the whole histograms: the columns' suffix.
+  QString structureSuffix() const;
+  QWidget* buildOptimizerGroup(QWidget* parent);
+  /// Fetches the histogram table of the display's last render to the client.
+  vtkSmartPointer<vtkTable> fetchTable();
+  void showHistory();
 
   struct Editor
   {
@@ -158,8 +189,19 @@ private:
   QLabel* RangeReadout = nullptr;
   QSpinBox* Bins = nullptr;
   QComboBox* Show = nullptr;
+  QComboBox* Structure = nullptr;
   QLabel* Warning = nullptr;
   QLabel* Busy = nullptr;
+  // "Make this range visible": the optimiser's goal, its run and its history.
+  QDoubleSpinBox* GoalShare = nullptr;
+  QDoubleSpinBox* KeepCT = nullptr;
+  QSpinBox* MaximumIterations = nullptr;
+  QPushButton* Run = nullptr;
+  QPushButton* Cancel = nullptr;
+  QProgressBar* Progress = nullptr;
+  QLabel* RunResult = nullptr;
+  QPlainTextEdit* History = nullptr;
+  QPointer<pqDualVisibilityOptimizationRun> OptimizationRun;
 
   QPointer<pqDataRepresentation> Representation;
   QPointer<pqView> View;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanelTest.h"
 
+#include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanel.h"
 #include "vtkDualVisibilityVolumeRepresentation.h"
 
@@ -46,6 +47,10 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMouseEvent>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTextStream>
 #include <QThread>
 #include <QTimer>
@@ -463,6 +468,9 @@ void pqDualVisibilityPanelTest::run()
   this->checkFractionSwitch(view);
   this->checkHistogramSettings(view, display);
   this->checkROIOutsideView(view, display);
+  this->checkMakeRangeVisible(view, display);
+  this->checkCancel(view, display);
+  this->checkStructures(view, display);
 
   // Screenshots: the panel, and the main window with the render view beside it.
   this->render(view);
@@ -645,6 +653,245 @@ void pqDualVisibilityPanelTest::checkROIOutsideView(pqView* view, vtkSMProxy* di
   this->render(view);
   this->check(panel->warning().isEmpty() && panel->totalVisibility(pqDualVisibilityPanel::PET) > 0,
     "without the ROI: no warning (" + panel->warning() + ")");
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkMakeRangeVisible(pqView* view, vtkSMProxy* display)
+{
+  // "Make this range visible" on SUV 3 to 10 (the tumour), 3 iterations: Run drives the
+  // optimiser on the CT opacity function; the result is one undo set.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* run = panel->findChild<QPushButton*>("RunOptimizer");
+  auto* cancel = panel->findChild<QPushButton*>("CancelOptimizer");
+  auto* share = panel->findChild<QDoubleSpinBox*>("GoalShare");
+  auto* keep = panel->findChild<QDoubleSpinBox*>("KeepCT");
+  auto* iterations = panel->findChild<QSpinBox*>("MaximumIterations");
+  auto* progress = panel->findChild<QProgressBar*>("OptimizerProgress");
+  auto* history = panel->findChild<QPlainTextEdit*>("OptimizerHistory");
+  auto* result = panel->findChild<QLabel*>("OptimizerResult");
+  vtkSMProxy* ctPWF = vtkSMPropertyHelper(display, "ScalarOpacityFunction").GetAsProxy();
+  pqUndoStack* undo = pqApplicationCore::instance()->getUndoStack();
+  if (!this->check(run && cancel && share && keep && iterations && progress && history && result &&
+          ctPWF && undo,
+        "the panel has the Make this range visible controls"))
+  {
+    return;
+  }
+  this->check(share->value() == 0.6 && keep->value() == 0.3,
+    QString("the goal's defaults: share 0.6, CT keeps 0.3 (%1, %2)")
+      .arg(share->value())
+      .arg(keep->value()));
+  panel->setPETRange(3.0, 10.0);
+  iterations->setValue(3);
+  this->render(view);
+  const double shareBefore = panel->rangeShare();
+  const std::vector<double> start = Points(ctPWF);
+  vtkSmartPointer<vtkImageData> before = Capture(view);
+  const int progressSeen = progress->value();
+
+  run->click();
+  pqDualVisibilityOptimizationRun* optimization = panel->optimizationRun();
+  if (!this->check(
+        optimization && optimization->isRunning() && cancel->isEnabled() && !run->isEnabled(),
+        "Run started the optimiser (Run disabled, Cancel enabled): " + result->text()))
+  {
+    return;
+  }
+  // Responsive: between the steps the event loop turns (this wait processes events).
+  int turns = 0;
+  QTimer counter;
+  QObject::connect(&counter, &QTimer::timeout, [&turns]() { ++turns; });
+  counter.start(0);
+  QElapsedTimer clock;
+  clock.start();
+  const bool ended = this->waitFor([&]() { return !optimization->isRunning(); }, 240000);
+  counter.stop();
+  this->Log << QString("  the run took %1 s").arg(clock.elapsed() / 1000.0);
+  this->check(ended, "the run ended within 240 s: " + optimization->stopReason());
+  this->check(turns > 1, QString("the event loop turned during the run (%1 times)").arg(turns));
+  this->Log << "  run: " + result->text();
+  this->check(!optimization->stopReason().isEmpty() && optimization->stopReason() != "running" &&
+      result->text().contains(optimization->stopReason()),
+    "the run ended with its reason, shown in the panel: " + optimization->stopReason());
+  this->check(progress->value() == 100 && progressSeen == 0,
+    QString("the progress bar went from %1 to 100 (%2)").arg(progressSeen).arg(progress->value()));
+
+  const std::vector<double> after = Points(ctPWF);
+  bool inUnitRange = after.size() == start.size();
+  bool samePositions = after.size() == start.size();
+  for (std::size_t i = 0; inUnitRange && i + 3 < after.size(); i += 4)
+  {
+    inUnitRange = inUnitRange && after[i + 1] >= 0.0 && after[i + 1] <= 1.0;
+    samePositions = samePositions && after[i] == start[i] && after[i + 2] == start[i + 2] &&
+      after[i + 3] == start[i + 3];
+  }
+  this->check(after != start && inUnitRange && samePositions,
+    "the CT opacities changed, within [0, 1], at the same positions: " + Join(start) + " -> " +
+      Join(after));
+
+  vtkTable* rows = optimization->history();
+  const QStringList labels = optimization->goalLabels();
+  const vtkIdType count = rows ? rows->GetNumberOfRows() : 0;
+  this->check(count >= 1 && labels.size() == 2 && rows->GetColumnByName("energy") &&
+      rows->GetColumnByName(labels[0].toUtf8().data()) &&
+      history->toPlainText().split('\n').size() == count + 1,
+    QString("the history has %1 row(s) (energy, %2), one line each in the panel")
+      .arg(count)
+      .arg(labels.join(", ")));
+  vtkDataArray* energy =
+    rows ? vtkDataArray::SafeDownCast(rows->GetColumnByName("energy")) : nullptr;
+  this->check(
+    energy && count >= 1 && energy->GetComponent(count - 1, 0) <= energy->GetComponent(0, 0),
+    QString("the energy did not rise (%1 -> %2)")
+      .arg(energy && count ? energy->GetComponent(0, 0) : -1)
+      .arg(energy && count ? energy->GetComponent(count - 1, 0) : -1));
+
+  // The goal's share in the history's last row is the share the panel reads from a render of
+  // the result (bins whose centre lies in 3 to 10 SUV over the PET total).
+  this->render(view);
+  vtkDataArray* goalShare = rows && !labels.isEmpty()
+    ? vtkDataArray::SafeDownCast(rows->GetColumnByName(labels[0].toUtf8().data()))
+    : nullptr;
+  const double logged = goalShare && count ? goalShare->GetComponent(count - 1, 0) : -1.0;
+  this->check(std::abs(logged - panel->rangeShare()) <= 1e-6 * std::max(1.0, logged),
+    QString("the history's last PET share %1 is the panel's readout after the run %2 (before: "
+            "%3)")
+      .arg(logged)
+      .arg(panel->rangeShare())
+      .arg(shareBefore));
+  vtkDataArray* kept = rows && labels.size() == 2
+    ? vtkDataArray::SafeDownCast(rows->GetColumnByName(labels[1].toUtf8().data()))
+    : nullptr;
+  const double keptLogged = kept && count ? kept->GetComponent(count - 1, 0) : -1.0;
+  this->check(optimization->goalsMet() == (logged >= 0.6 && keptLogged >= 0.3),
+    QString("goals met (%1) exactly where the PET share reached 0.6 (%2) and the CT kept 0.3 "
+            "(%3)")
+      .arg(optimization->goalsMet() ? "yes" : "no")
+      .arg(logged)
+      .arg(keptLogged));
+  vtkSmartPointer<vtkImageData> changed = Capture(view);
+  this->check(before && changed && !SameImage(before, changed), "the render changed");
+
+  // One undo set: undo restores the start opacities, redo the result.
+  this->check(undo->canUndo() && undo->undoLabel() == "Make PET range visible",
+    "the run is one step on the undo stack: " + undo->undoLabel());
+  undo->undo();
+  QCoreApplication::processEvents();
+  this->check(
+    Points(ctPWF) == start, "Edit > Undo restored the CT opacities: " + Join(Points(ctPWF)));
+  undo->redo();
+  QCoreApplication::processEvents();
+  this->check(Points(ctPWF) == after, "Edit > Redo gave the result back");
+  undo->undo();
+  QCoreApplication::processEvents();
+  this->render(view);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkCancel(pqView* view, vtkSMProxy* display)
+{
+  // Cancel at once: the run stops before its first step, saying so, and keeps the opacities.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* run = panel->findChild<QPushButton*>("RunOptimizer");
+  auto* cancel = panel->findChild<QPushButton*>("CancelOptimizer");
+  vtkSMProxy* ctPWF = vtkSMPropertyHelper(display, "ScalarOpacityFunction").GetAsProxy();
+  if (!run || !cancel || !ctPWF)
+  {
+    return;
+  }
+  const std::vector<double> start = Points(ctPWF);
+  run->click();
+  cancel->click();
+  pqDualVisibilityOptimizationRun* optimization = panel->optimizationRun();
+  const bool ended =
+    optimization && this->waitFor([&]() { return !optimization->isRunning(); }, 60000);
+  this->check(ended && optimization->stopReason().contains("cancel") && run->isEnabled() &&
+      !cancel->isEnabled() && Points(ctPWF) == start,
+    "Cancel stopped the run (" + (optimization ? optimization->stopReason() : QString()) +
+      ") and kept the CT opacities");
+  auto* progress = panel->findChild<QProgressBar*>("OptimizerProgress");
+  this->check(progress && progress->value() == 0,
+    QString("... and its progress bar stayed at 0 (%1)").arg(progress ? progress->value() : -1));
+  this->render(view);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkStructures(pqView* view, vtkSMProxy* display)
+{
+  // The label map "StructureLabels" (labels 1 "uptake", 2 "high uptake" on the PET grid):
+  // the combo lists the table's structures; a structure's columns feed bars and readouts.
+  pqDualVisibilityPanel* panel = this->Panel;
+  auto* combo = panel->findChild<QComboBox*>("Structure");
+  vtkSMProxy* labels = display->GetSessionProxyManager()->GetProxy("sources", "StructureLabels");
+  if (!this->check(combo && labels, "the Structure combo and the test's label map"))
+  {
+    return;
+  }
+  this->check(!combo->isEnabled() && panel->structures().isEmpty(),
+    "without a label map the combo offers the whole histograms only");
+  vtkSMPropertyHelper(display, "LabelMap").Set(labels);
+  display->UpdateVTKObjects();
+  this->render(view);
+  const QStringList structures = panel->structures();
+  this->check(
+    combo->isEnabled() && structures.contains("uptake") && structures.contains("high uptake"),
+    "with the label map the combo lists the structures: " + structures.join(", "));
+  panel->setPETRange(2.0, 12.0);
+  const double wholeRange = panel->rangeVisibility();
+  combo->setCurrentIndex(combo->findText("uptake"));
+  QCoreApplication::processEvents();
+  vtkTable* table = panel->histogramTable();
+  auto column = [table](const char* name)
+  {
+    std::vector<double> values;
+    vtkDataArray* array =
+      table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name)) : nullptr;
+    for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
+    {
+      values.push_back(array->GetComponent(r, 0));
+    }
+    return values;
+  };
+  const std::vector<double> uptake = column("PET visibility [uptake]");
+  const std::vector<double> centres = column("PET value");
+  double inRange = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < uptake.size() && i < centres.size(); ++i)
+  {
+    total += uptake[i];
+    inRange += (centres[i] >= 2.0 && centres[i] <= 12.0) ? uptake[i] : 0.0;
+  }
+  vtkDataArray* stored = table ? vtkDataArray::SafeDownCast(table->GetFieldData()->GetAbstractArray(
+                                   "PET total visibility [uptake]"))
+                               : nullptr;
+  auto* readout = panel->findChild<QLabel*>("PETRangeReadout");
+  this->check(panel->structure() == "uptake" && !uptake.empty() && total > 0 &&
+      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == uptake,
+    "uptake: the PET bars are the table's PET visibility [uptake]");
+  this->check(stored &&
+      panel->totalVisibility(pqDualVisibilityPanel::PET) == stored->GetComponent(0, 0) &&
+      std::abs(panel->rangeVisibility() - inRange) <= 1e-9 * std::max(1.0, inRange) &&
+      std::abs(panel->rangeShare() - inRange / total) <= 1e-6 && readout &&
+      readout->text().contains("in uptake"),
+    QString("uptake: the PET total is its field data (%1), the range SUV 2 to 12 reads its "
+            "sum %2 (panel %3; whole histograms %4), share %5: %6")
+      .arg(panel->totalVisibility(pqDualVisibilityPanel::PET))
+      .arg(inRange)
+      .arg(panel->rangeVisibility())
+      .arg(wholeRange)
+      .arg(panel->rangeShare())
+      .arg(readout ? readout->text() : QString()));
+  combo->setCurrentIndex(0);
+  QCoreApplication::processEvents();
+  this->check(Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == column("PET visibility") &&
+      panel->rangeVisibility() == wholeRange,
+    "back to the whole histograms: bars and readout as before");
+  combo->setCurrentIndex(combo->findText("uptake"));
+  vtkSMPropertyHelper(display, "LabelMap").RemoveAllValues();
+  display->UpdateVTKObjects();
+  this->render(view);
+  this->check(panel->structures().isEmpty() && panel->structure().isEmpty() &&
+      !combo->isEnabled() && panel->barTable(pqDualVisibilityPanel::PET),
+    "the label map removed: back to the whole histograms (" + panel->structures().join(", ") + ")");
 }
 
 //-----------------------------------------------------------------------------
