@@ -61,6 +61,13 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
     set_tests_properties("pvpython.test_mpi_histograms_${ranks}" PROPERTIES
       ENVIRONMENT "${pv_env}" SKIP_RETURN_CODE 125 TIMEOUT 900 RUN_SERIAL TRUE)
   endforeach ()
+  # A label map that does not split, with the phantom split across 2 ranks: per-structure
+  # histograms as in a single process; skipped (125) only where mpiexec cannot start 2.
+  add_test(NAME "pvpython.test_mpi_label_map"
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_label_map.py")
+  set_tests_properties("pvpython.test_mpi_label_map" PROPERTIES
+    ENVIRONMENT "${pv_env}" SKIP_RETURN_CODE 125 TIMEOUT 600 RUN_SERIAL TRUE)
   # The DICOM reader on 2 ranks reads disjoint slabs of STS_001's PET (issue 13 item 2);
   # skipped (125) where the data is absent or mpiexec cannot start 2 processes.
   add_test(NAME "pvpython.test_mpi_reader"
