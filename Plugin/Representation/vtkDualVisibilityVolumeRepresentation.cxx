@@ -114,6 +114,38 @@ bool IsBoxOutsideFrustum(
   return false;
 }
 
+// What the ranks' fixed-point sums are laid out by: the table's columns (bins, modalities,
+// structures) and the label map's values. Ranks that count into different slots cannot be
+// added up: one rank's structure would land in another's.
+unsigned long long CountingLayoutSignature(vtkTable* table, vtkImageData* labels)
+{
+  unsigned long long hash = 14695981039346656037ull; // FNV-1a
+  auto add = [&hash](const void* data, std::size_t bytes)
+  {
+    const auto* byte = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i)
+    {
+      hash = (hash ^ byte[i]) * 1099511628211ull;
+    }
+  };
+  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
+  {
+    const char* name = table->GetColumnName(c);
+    add(name ? name : "", name ? std::strlen(name) + 1 : 1);
+  }
+  vtkDataArray* values = labels ? labels->GetPointData()->GetScalars() : nullptr;
+  if (!values && labels && labels->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    values = labels->GetPointData()->GetArray(0);
+  }
+  if (values && values->GetNumberOfTuples() > 0)
+  {
+    add(values->GetVoidPointer(0),
+      static_cast<std::size_t>(values->GetNumberOfValues()) * values->GetDataTypeSize());
+  }
+  return hash;
+}
+
 // A source that ignores the piece request gives every rank the whole volume: ranks other
 // than the first then keep nothing (the copies would be drawn over each other, and ordered
 // compositing cannot split identical bounds).
@@ -850,6 +882,22 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
     }
     controller->Broadcast(reason, sizeof(reason), anyInvalid);
     return std::string("several MPI ranks: rank ") + std::to_string(anyInvalid) + ": " + reason;
+  }
+  // 5. The same slots on every rank that counted (the label map is asked for whole on every
+  //    rank, but a source may still give the ranks different ones).
+  const unsigned long long none = std::numeric_limits<unsigned long long>::max();
+  const unsigned long long signature = sums.empty()
+    ? none
+    : CountingLayoutSignature(this->Mapper->GetHistogramTable(), this->LabelCache);
+  const unsigned long long forHighest = sums.empty() ? 0 : signature;
+  unsigned long long lowest = none, highest = 0;
+  controller->AllReduce(&signature, &lowest, 1, vtkCommunicator::MIN_OP);
+  controller->AllReduce(&forHighest, &highest, 1, vtkCommunicator::MAX_OP);
+  if (lowest != none && lowest != highest)
+  {
+    return "several MPI ranks: the ranks hold different label maps (or count different "
+           "structures), so their histograms cannot be added up; give every rank the same label "
+           "map (a source that answers every piece request with the whole map)";
   }
   // Every rank with a piece counted 2 x bins sums; the others add zeros.
   vtkIdType words = static_cast<vtkIdType>(sums.size());

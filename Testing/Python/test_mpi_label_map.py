@@ -6,7 +6,9 @@ of pvpython, run first by this test). The label map marks a box around the thigh
 so each rank's samples must find their labels by world position. Per structure (label 0
 included), the PET and CT visibility on 2 ranks: totals within 0.5 % of the single process,
 the L1 distance of the normalised columns within 0.01; on both, the sum over labels is the
-whole histogram (exactly, in fixed point).
+whole histogram (exactly, in fixed point). A label source that gives the ranks different maps
+(its boxes on the first rank only) makes the table invalid, naming the cause, where the sums
+used to be added up into wrong structures; one process takes it as it is.
 
 Exit code 125 only where mpiexec cannot start 2 processes."""
 import json
@@ -50,6 +52,12 @@ array = numpy_support.numpy_to_vtk(labels.ravel(), deep=1)
 array.SetName("Label")
 out.GetPointData().SetScalars(array)
 """
+# The same map, painted on the first rank only: the ranks hold different label maps.
+MIXED_LABEL_SCRIPT = LABEL_SCRIPT.replace("out = self.GetOutput()", """\
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
+    boxes = []
+out = self.GetOutput()""")
 
 
 def client(tag):
@@ -72,6 +80,11 @@ def client(tag):
     results = {"ranks": ranks, "reason": t.reason_of(table),
                "names": [n for n, _ in pv.label_names(table)],
                "columns": pv.table_columns(table)}
+    mixed = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
+                                      ScriptRequestInformation=LABEL_INFORMATION,
+                                      Script=MIXED_LABEL_SCRIPT)
+    pv.set_label_map(display, mixed)
+    results["mixed reason"] = t.reason_of(pv.histogram_table(display, view))
     with open(os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag), "w") as f:
         json.dump(results, f)
     if "--port" in sys.argv:
@@ -103,6 +116,11 @@ def compare(single, many):
     check = t.check
     check(many["ranks"] == RANKS, "the server has %d ranks, not %d" % (many["ranks"], RANKS))
     check(single["reason"] == "", "single process invalid: %r" % single["reason"])
+    check(single["mixed reason"] == "",
+          "single process, first-rank label map invalid: %r" % single["mixed reason"])
+    check("different label maps" in many["mixed reason"],
+          "%d ranks holding different label maps: %r (expected invalid, naming the label maps)"
+          % (RANKS, many["mixed reason"]))
     if not check(many["reason"] == "", "%d ranks invalid: %r" % (RANKS, many["reason"])):
         return
     want = ["no structure", "label 1", "label 9"]
