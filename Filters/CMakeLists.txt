@@ -7,12 +7,14 @@ set(classes
   vtkUptakeStatisticsFilter)
 
 set(sources
+  dualvisDataHistogram.cxx
   dualvisHistogramTable.cxx
   dualvisLabelMapInput.cxx
   dualvisTransferFunctionCheck.cxx)
 
 # Plain C++ (no VTK classes): not wrapped for Python.
 set(nowrap_headers
+  dualvisDataHistogram.h
   dualvisHistogramTable.h
   dualvisTransferFunctionCheck.h
   dualvisImageGrid.h

@@ -30,6 +30,16 @@ std::string VisibilityColumn(const std::string& modality)
   return modality + " visibility";
 }
 
+std::string HistogramRangeField(const std::string& modality)
+{
+  return modality + " histogram range";
+}
+
+std::string DataHistogramColumn(const std::string& modality)
+{
+  return modality + " voxels";
+}
+
 std::string FractionColumn(const std::string& modality)
 {
   return modality + " visibility fraction";
@@ -203,6 +213,14 @@ void FillHistogramTable(const std::vector<ModalityHistogram>& modalities, vtkTab
     totalArray->SetName((m.Name + " total visibility").c_str());
     totalArray->InsertNextValue(total);
     table->GetFieldData()->AddArray(totalArray);
+
+    // The bins' extent: the bin centres alone do not give it for a single bin, and editors
+    // and data histograms need the edges.
+    vtkNew<vtkDoubleArray> rangeArray;
+    rangeArray->SetName(HistogramRangeField(m.Name).c_str());
+    rangeArray->InsertNextValue(m.Binning.GetLow());
+    rangeArray->InsertNextValue(m.Binning.GetHigh());
+    table->GetFieldData()->AddArray(rangeArray);
   }
   if (regions)
   {

@@ -58,12 +58,17 @@ DUALVISIBILITYFILTERS_EXPORT ModalityHistogram MakeModalityHistogram(
 DUALVISIBILITYFILTERS_EXPORT std::string ValueColumn(const std::string& modality);
 DUALVISIBILITYFILTERS_EXPORT std::string VisibilityColumn(const std::string& modality);
 DUALVISIBILITYFILTERS_EXPORT std::string FractionColumn(const std::string& modality);
+/// Field data "<N> histogram range": the low and high edge of N's bins.
+DUALVISIBILITYFILTERS_EXPORT std::string HistogramRangeField(const std::string& modality);
+/// "<N> voxels": N's data histogram (finite voxels per bin), where asked for.
+DUALVISIBILITYFILTERS_EXPORT std::string DataHistogramColumn(const std::string& modality);
 /// "<N> visibility [S]" etc. for structure S, "<N> visibility (whole view)" etc.
 DUALVISIBILITYFILTERS_EXPORT std::string LabelSuffix(const std::string& structure);
 DUALVISIBILITYFILTERS_EXPORT extern const char* const WholeViewSuffix;
 
 /// Fills @a table (cleared first) with the contract's columns; all modalities share the
-/// number of bins. Field data "<N> total visibility" holds each modality's total. With
+/// number of bins. Field data "<N> total visibility" holds each modality's total and
+/// "<N> histogram range" the low and high edge of its bins. With
 /// @a regions: the per-label and whole-view columns and their totals ("<N> total visibility
 /// [S]", "<N> total visibility (whole view)"), "LabelValues", "LabelNames", "LabelCounted"
 /// (per slot) and "LabelNotes" (a sentence per structure that counted nothing).

@@ -187,6 +187,14 @@
                             number_of_elements="3" />
       <DoubleVectorProperty command="SetROIScale" default_values="1 1 1" name="ROIScale"
                             number_of_elements="3" />
+      <IntVectorProperty command="SetDataHistograms" default_values="0" name="DataHistograms"
+                         label="Data Histograms" number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Adds each modality's data histogram to the histogram table: the column
+          "CT voxels" ("PET voxels"), the number of finite voxels of the whole image in each
+          bin of its visibility histogram (not restricted by the ROI or the clip planes). The
+          Dual Visibility panel draws it faintly behind the visibility bars.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty command="SetShowROIOutline" default_values="0" name="ShowROIOutline"
                          label="Show ROI Outline" number_of_elements="1">
         <BooleanDomain name="bool" />
@@ -265,6 +273,7 @@
             <Property name="PETHistogramRange" panel_visibility="advanced" />
             <Property name="CTName" panel_visibility="advanced" />
             <Property name="PETName" panel_visibility="advanced" />
+            <Property name="DataHistograms" panel_visibility="advanced" />
             <Property name="UseROI" />
             <Property name="ShowROIOutline" />
             <Property name="UseClipPlane1" />

@@ -20,7 +20,8 @@ target_compile_options(DualVisibilityTestHelpers PRIVATE ${DUALVISIBILITY_WARNIN
 add_executable(DualVisibilityFiltersTests
   Cxx/TestPETCTPhantomSource.cxx
   Cxx/TestDualVisibilityHistogramFilter.cxx
-  Cxx/TestUptakeStatisticsFilter.cxx)
+  Cxx/TestUptakeStatisticsFilter.cxx
+  Cxx/TestDataHistogram.cxx)
 target_link_libraries(DualVisibilityFiltersTests PRIVATE
   DualVisibilityTestHelpers DualVisibility::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
@@ -45,7 +46,8 @@ if (PVPYTHON_EXECUTABLE AND DUALVISIBILITY_WRAP_PYTHON AND DUALVISIBILITY_BUILD_
                           test_roi_empty test_bins_domain test_level_of_detail test_pv_helpers
                           test_roi_outline test_histogram_settings test_uptake_statistics
                           test_label_map test_optimize test_optimize_label
-                          test_colorby_keeps_preset test_roi_outside_view)
+                          test_colorby_keeps_preset test_roi_outside_view
+                          test_data_histograms)
     add_test(NAME "pvpython.${script}"
       COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}.py")

@@ -1,6 +1,7 @@
 #include "vtkDualVisibilityVolumeRepresentation.h"
 
 #include "dualvis/PieceOrder.h"
+#include "dualvisDataHistograms.h"
 #include "dualvisHistogramRegistry.h"
 #include "vtkDualVisibilityVolumeMapper.h"
 #include "vtkPETCTTransferFunctionPresets.h"
@@ -167,6 +168,7 @@ bool IsReplicatedPiece(vtkInformationVector* inputs, vtkImageData* image)
 } // namespace
 
 vtkDualVisibilityVolumeRepresentation::vtkDualVisibilityVolumeRepresentation()
+  : DataHistogramCounter(new dualvis::DataHistograms)
 {
   this->SetNumberOfInputPorts(3); // CT, PET, label map
   vtkPETCTTransferFunctionPresets::ApplyCT(this->CTProperty);
@@ -719,7 +721,8 @@ void vtkDualVisibilityVolumeRepresentation::RenderEnded()
       this->RenderView);
     return;
   }
-  vtkTable* table = this->Mapper->GetHistogramTable();
+  vtkSmartPointer<vtkTable> table =
+    this->WithDataHistograms(this->Mapper->GetHistogramTable(), false);
   const std::string outside = this->ROIOutsideViewNote();
   if (this->PETIgnoredReason.empty() && this->LabelMapIgnoredReason.empty() && outside.empty())
   {
@@ -789,13 +792,8 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
     for (int port = 0; port < 2; ++port)
     {
       vtkImageData* image = port == 0 ? this->CTCache.Get() : this->PETCache.Get();
-      vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-      if (port == 0 && this->GetInputArrayInformation(0) &&
-        this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME()))
-      {
-        scalars = image->GetPointData()->GetArray(
-          this->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME()));
-      }
+      vtkDataArray* scalars = port == 0 ? this->CTScalars(image)
+                                        : (image ? image->GetPointData()->GetScalars() : nullptr);
       if (scalars && scalars->GetNumberOfTuples() > 0)
       {
         scalars->GetFiniteRange(ranges + 2 * port, 0);
@@ -912,8 +910,44 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
   {
     return "several MPI ranks: the ranks' histograms could not be added up (bins differ)";
   }
-  this->Publish(this->Mapper->GetHistogramTable(), this->RenderView);
+  this->Publish(
+    this->WithDataHistograms(this->Mapper->GetHistogramTable(), true), this->RenderView);
   return "";
+}
+
+vtkDataArray* vtkDualVisibilityVolumeRepresentation::CTScalars(vtkImageData* image)
+{
+  if (!image)
+  {
+    return nullptr;
+  }
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  if (info && info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    return image->GetPointData()->GetArray(info->Get(vtkDataObject::FIELD_NAME()));
+  }
+  return image->GetPointData()->GetScalars();
+}
+
+vtkSmartPointer<vtkTable> vtkDualVisibilityVolumeRepresentation::WithDataHistograms(
+  vtkTable* table, bool acrossRanks)
+{
+  if (!this->DataHistograms)
+  {
+    return table;
+  }
+  auto* controller = acrossRanks ? vtkMultiProcessController::GetGlobalController() : nullptr;
+  const bool firstRank = !controller || controller->GetLocalProcessId() == 0;
+  dualvis::DataHistograms::Modality modalities[2];
+  modalities[0].Image = HasPoints(this->CTCache) ? this->CTCache.Get() : nullptr;
+  modalities[0].Scalars = this->CTScalars(modalities[0].Image);
+  modalities[0].WholeExtent = this->WholeExtent;
+  modalities[1].Image = HasPoints(this->PETCache) ? this->PETCache.Get() : nullptr;
+  modalities[1].Scalars =
+    modalities[1].Image ? modalities[1].Image->GetPointData()->GetScalars() : nullptr;
+  modalities[1].WholeExtent = modalities[1].Image ? modalities[1].Image->GetExtent() : nullptr;
+  modalities[1].CountHere = firstRank; // the PET is whole on every rank
+  return this->DataHistogramCounter->Add(table, modalities, controller);
 }
 
 std::string vtkDualVisibilityVolumeRepresentation::ROIOutsideViewNote()
@@ -1028,5 +1062,6 @@ void vtkDualVisibilityVolumeRepresentation::PrintSelf(ostream& os, vtkIndent ind
     os << indent << "UseClipPlane" << i + 1 << ": " << this->UseClipPlanes[i] << "\n";
   }
   os << indent << "ROIWasOutsideView: " << this->ROIWasOutsideView << "\n";
+  os << indent << "DataHistograms: " << this->DataHistograms << "\n";
   os << indent << "Mapper: " << this->Mapper << "\n";
 }

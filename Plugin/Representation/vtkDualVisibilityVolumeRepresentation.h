@@ -35,6 +35,11 @@
  *   RemoveAllCountedLabels) to its counted labels. A label map that is not image data is
  *   ignored, and the table's field data "LabelMapIgnoredReason" says so.
  *
+ * DataHistograms (off by default) adds each modality's data histogram to the table: the
+ * column "<N> voxels", the number of finite voxels of the whole image per bin of its
+ * visibility histogram (not restricted by the ROI or the clip planes), counted again only
+ * when the data or the bins change (dualvisDataHistograms.h).
+ *
  * An ROI box that lies wholly outside the camera's view frustum (behind the camera, off
  * screen) counts 0, rightly: the table's field data "ROIOutsideView" then says so, and a
  * warning is given when the box leaves the view.
@@ -60,9 +65,15 @@
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
 
+#include <memory> // for std::unique_ptr
 #include <string>
 
+namespace dualvis
+{
+class DataHistograms;
+}
 class vtkActor;
+class vtkDataArray;
 class vtkColorTransferFunction;
 class vtkDualVisibilityVolumeMapper;
 class vtkImageData;
@@ -137,6 +148,12 @@ public:
   ///@}
 
   ///@{
+  /// Add each modality's data histogram ("<N> voxels": voxels per bin) to the table.
+  vtkSetMacro(DataHistograms, bool);
+  vtkGetMacro(DataHistograms, bool);
+  ///@}
+
+  ///@{
   /// Two clip planes, each on or off; they cut drawing and counting.
   void SetUseClipPlane1(bool use);
   void SetClipPlane1Origin(double x, double y, double z);
@@ -189,6 +206,11 @@ protected:
   /// The "ROIOutsideView" note of the table: empty unless the ROI is used and its box lies
   /// wholly outside the camera's view frustum (a warning the first time it does).
   std::string ROIOutsideViewNote();
+  /// @a table with the data histograms where DataHistograms is on (collective with several
+  /// MPI ranks: every rank calls it at the same point).
+  vtkSmartPointer<vtkTable> WithDataHistograms(vtkTable* table, bool acrossRanks);
+  /// The CT array the mapper draws (ColorArrayName, else the active scalars) of @a image.
+  vtkDataArray* CTScalars(vtkImageData* image);
   ///@}
 
   vtkNew<vtkDualVisibilityVolumeMapper> Mapper;
@@ -237,6 +259,8 @@ protected:
   bool ShowROIOutline = false;
   vtkNew<vtkMatrix4x4> ROIBoxToWorld; // the ROI box's placement, as the mapper got it
   bool ROIWasOutsideView = false;
+  bool DataHistograms = false;
+  std::unique_ptr<dualvis::DataHistograms> DataHistogramCounter;
 
 private:
   vtkDualVisibilityVolumeRepresentation(const vtkDualVisibilityVolumeRepresentation&) = delete;
