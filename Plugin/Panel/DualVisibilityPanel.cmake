@@ -34,13 +34,25 @@ if (PARAVIEW_USE_QT)
     DOCK_AREA  Right
     INTERFACES dualvisibility_panel_interfaces
     SOURCES    dualvisibility_panel_sources)
+  # ParaView's progress bar during still renders of a Dual Visibility display. The add
+  # functions set their output variables (they do not append): each gets its own.
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqDualVisibilityRenderProgress
+    INTERFACES dualvisibility_progress_interfaces
+    SOURCES    dualvisibility_progress_sources)
+  list(APPEND dualvisibility_panel_interfaces ${dualvisibility_progress_interfaces})
+  list(APPEND dualvisibility_panel_sources ${dualvisibility_progress_sources})
   list(APPEND dualvisibility_panel_sources
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanel.h"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityEditorChart.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityEditorChart.h"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityOptimizationRun.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityOptimizationRun.h"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRangeSelector.h"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRenderProgress.cxx"
+    "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityRenderProgress.h"
     # The GUI test (Testing/GUI), run only where DUALVISIBILITY_PANEL_TEST is set.
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.cxx"
     "${CMAKE_CURRENT_LIST_DIR}/pqDualVisibilityPanelTest.h")

@@ -11,6 +11,8 @@
 #include <pqDataRepresentation.h>
 #include <pqOutputPort.h>
 #include <pqTransferFunctionWidget.h>
+
+#include "pqDualVisibilityEditorChart.h"
 #include <pqUndoStack.h>
 #include <pqView.h>
 
@@ -144,6 +146,14 @@ void pqDualVisibilityPanel::constructor()
   this->LogScale->setToolTip(tr("Bars of log10(1 + visibility) instead of visibility"));
   layout->addWidget(this->LogScale);
   QObject::connect(this->LogScale, &QCheckBox::toggled, this, &pqDualVisibilityPanel::updateBars);
+  this->DataHistograms = new QCheckBox(tr("Data histograms behind (faint)"), body);
+  this->DataHistograms->setObjectName("DataHistograms");
+  this->DataHistograms->setToolTip(
+    tr("Grey bars behind each curve: the number of voxels per bin (the display's "
+       "DataHistograms), beside how visible they are"));
+  layout->addWidget(this->DataHistograms);
+  QObject::connect(
+    this->DataHistograms, &QCheckBox::toggled, this, &pqDualVisibilityPanel::setDataHistograms);
 
   auto* showRow = new QHBoxLayout();
   showRow->addWidget(new QLabel(tr("Show"), body));
@@ -200,6 +210,7 @@ void pqDualVisibilityPanel::constructor()
     e.Widget = new pqTransferFunctionWidget(e.Group);
     e.Widget->setObjectName(QString("%1OpacityEditor").arg(DefaultName[m]));
     e.Widget->setMinimumHeight(140);
+    e.Chart = new pqDualVisibilityEditorChart(e.Widget);
     e.Widget->setToolTip(
       tr("Opacity over the visibility histogram: click to add a point, drag to move, "
          "Delete to remove (the same function as in the Color Map Editor)") +
@@ -428,6 +439,7 @@ void pqDualVisibilityPanel::refresh()
       if (e.OpacityProxy || e.ColorProxy)
       {
         e.Widget->initialize(nullptr, false, nullptr, false);
+        e.Chart->reattach();
       }
       e.OpacityProxy = nullptr;
       e.ColorProxy = nullptr;
@@ -458,6 +470,7 @@ void pqDualVisibilityPanel::refresh()
         opacity ? vtkPiecewiseFunction::SafeDownCast(opacity->GetClientSideObject()) : nullptr;
       auto* stc = color ? vtkScalarsToColors::SafeDownCast(color->GetClientSideObject()) : nullptr;
       e.Widget->initialize(stc, false, pwf, pwf != nullptr);
+      e.Chart->reattach(); // initialize() took the data bars off the chart
       e.Widget->setHistogramTable(nullptr);
       e.Bars = nullptr;
     }
@@ -648,6 +661,77 @@ void pqDualVisibilityPanel::updateBars()
     {
       e.Widget->setHistogramTable(e.Bars);
     }
+    this->updateDataBars(e);
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::updateDataBars(Editor& e)
+{
+  // The editor's x axis spans the histogram's range (its bins' edges, field data
+  // "<N> histogram range"), whatever the transfer function's range.
+  auto* range = this->Table
+    ? vtkArrayDownCast<vtkDataArray>(this->Table->GetFieldData()->GetAbstractArray(
+        (e.Name + " histogram range").toUtf8().data()))
+    : nullptr;
+  const bool ranged = e.OpacityProxy && range && range->GetNumberOfValues() == 2 &&
+    this->Table->GetNumberOfRows() > 0;
+  const double low = ranged ? range->GetComponent(0, 0) : 0.0;
+  const double high = ranged ? range->GetComponent(1, 0) : 0.0;
+  e.Chart->setAxisRange(low, high);
+
+  vtkDataArray* values = Column(this->Table, e.Name + " value");
+  vtkDataArray* voxels = Column(this->Table, e.Name + " voxels");
+  vtkSmartPointer<vtkTable> bars;
+  if (ranged && values && voxels && voxels->GetNumberOfTuples() == values->GetNumberOfTuples())
+  {
+    // Heights in the chart's [0, 1], always log10(1 + count) scaled to the most populous
+    // bin: in a PET or a CT the background's bin holds most voxels, and on a linear scale it
+    // would be the only bar to be seen.
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName((e.Name + " value").toUtf8().data());
+    y->SetName((e.Name + " voxels").toUtf8().data());
+    double highest = 0.0;
+    for (vtkIdType r = 0; r < voxels->GetNumberOfTuples(); ++r)
+    {
+      highest = std::max(highest, std::log10(1.0 + std::max(0.0, voxels->GetComponent(r, 0))));
+    }
+    for (vtkIdType r = 0; highest > 0.0 && r < voxels->GetNumberOfTuples(); ++r)
+    {
+      const double c = std::max(0.0, voxels->GetComponent(r, 0));
+      x->InsertNextValue(values->GetComponent(r, 0));
+      y->InsertNextValue(std::log10(1.0 + c) / highest);
+    }
+    if (highest > 0.0)
+    {
+      bars = vtkSmartPointer<vtkTable>::New();
+      bars->AddColumn(x);
+      bars->AddColumn(y);
+    }
+  }
+  e.Chart->setDataBars(bars, ranged ? (high - low) / this->Table->GetNumberOfRows() : 1.0);
+  if (e.OpacityProxy)
+  {
+    e.Widget->render();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanel::setDataHistograms(bool on)
+{
+  vtkSMProxy* proxy = this->Representation ? this->Representation->getProxy() : nullptr;
+  if (!proxy || !proxy->GetProperty("DataHistograms") ||
+    (vtkSMPropertyHelper(proxy, "DataHistograms").GetAsInt() != 0) == on)
+  {
+    return;
+  }
+  BEGIN_UNDO_SET(on ? tr("Show data histograms") : tr("Hide data histograms"));
+  vtkSMPropertyHelper(proxy, "DataHistograms").Set(on ? 1 : 0);
+  proxy->UpdateVTKObjects();
+  END_UNDO_SET();
+  if (this->View)
+  {
+    this->View->render();
   }
 }
 
@@ -832,6 +916,13 @@ QString pqDualVisibilityPanel::warning() const
 //-----------------------------------------------------------------------------
 void pqDualVisibilityPanel::refreshSettings(vtkSMProxy* proxy)
 {
+  {
+    const bool has = proxy && proxy->GetProperty("DataHistograms");
+    QSignalBlocker block(this->DataHistograms);
+    this->DataHistograms->setEnabled(has);
+    this->DataHistograms->setChecked(
+      has && vtkSMPropertyHelper(proxy, "DataHistograms").GetAsInt() != 0);
+  }
   for (int m = 0; m < 2; ++m)
   {
     Editor& e = this->Editors[m];

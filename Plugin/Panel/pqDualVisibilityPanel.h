@@ -36,8 +36,13 @@
  * CT's and the PET's histogram range (CTHistogramRange, PETHistogramRange; "data range" is the
  * empty range 0 0) and the modality names (CTName, PETName).
  *
- * It does not: edit colours (the Color Map Editor does), draw the data histogram, or set the
- * editor's x axis (ParaView's widget spans the transfer function's range).
+ * "Data histograms behind" (the display's DataHistograms) draws each modality's voxel count
+ * per bin as faint grey bars behind the curve, always on a log scale (the background's bin
+ * holds most voxels); each editor's x axis spans its histogram's
+ * range (pqDualVisibilityEditorChart), so bars and curve line up whatever the transfer
+ * function's range.
+ *
+ * It does not edit colours (the Color Map Editor does).
  *
  * @sa pqTransferFunctionWidget vtkVisibilityHistogramSource
  */
@@ -61,6 +66,7 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class pqDualVisibilityEditorChart;
 class pqDualVisibilityOptimizationRun;
 class pqDataRepresentation;
 class pqTransferFunctionWidget;
@@ -93,8 +99,10 @@ public:
   /// The opacity function and colour map proxies the editor of @a m edits.
   vtkSMProxy* opacityFunctionProxy(Modality m) const;
   vtkSMProxy* colorMapProxy(Modality m) const;
-  /// The editor of @a m (ParaView's pqTransferFunctionWidget).
+  /// The editor of @a m (ParaView's pqTransferFunctionWidget), and what the panel adds to its
+  /// chart (the data histogram's faint bars, the x axis held at the histogram range).
   pqTransferFunctionWidget* editor(Modality m) const;
+  pqDualVisibilityEditorChart* editorChart(Modality m) const { return this->Editors[m].Chart; }
   /// The histogram table fetched after the last render (the "Visibility Histograms" table
   /// contract), null before any; and the bars drawn behind the curve of @a m (bin centre,
   /// bar height), null where there is nothing to draw.
@@ -143,6 +151,7 @@ private Q_SLOTS:
   void setNumberOfBins();
   void setHistogramRange(int modality);
   void setModalityName(int modality);
+  void setDataHistograms(bool on);
   void renderBegan();
   void renderEnded();
   void runOptimizer();
@@ -161,6 +170,10 @@ private:
   /// " [S]" for structure S, "" for the whole histograms: the columns' suffix.
   QString structureSuffix() const;
   QWidget* buildOptimizerGroup(QWidget* parent);
+  /// The faint data-histogram bars of @a e (its "<N> voxels" column, on a log scale) and
+  /// its x axis.
+  struct Editor;
+  void updateDataBars(Editor& e);
   /// Fetches the histogram table of the display's last render to the client.
   vtkSmartPointer<vtkTable> fetchTable();
   void showHistory();
@@ -174,6 +187,7 @@ private:
     QDoubleSpinBox* RangeMax = nullptr;
     QLineEdit* NameEdit = nullptr;
     pqTransferFunctionWidget* Widget = nullptr;
+    pqDualVisibilityEditorChart* Chart = nullptr;
     QLabel* Total = nullptr;
     vtkSmartPointer<vtkSMProxy> OpacityProxy;
     vtkSmartPointer<vtkSMProxy> ColorProxy;
@@ -184,6 +198,7 @@ private:
   std::array<Editor, 2> Editors;
   QLabel* Status = nullptr;
   QCheckBox* LogScale = nullptr;
+  QCheckBox* DataHistograms = nullptr;
   QDoubleSpinBox* RangeLow = nullptr;
   QDoubleSpinBox* RangeHigh = nullptr;
   QLabel* RangeReadout = nullptr;

@@ -2,13 +2,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanelTest.h"
 
+#include "pqDualVisibilityEditorChart.h"
 #include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanel.h"
+#include "pqDualVisibilityRenderProgress.h"
 #include "vtkDualVisibilityVolumeRepresentation.h"
 
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
 #include <pqDataRepresentation.h>
+#include <pqProgressManager.h>
+#include <pqProgressWidget.h>
 #include <pqServer.h>
 #include <pqServerManagerModel.h>
 #include <pqServerResource.h>
@@ -17,7 +21,9 @@
 #include <pqView.h>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkChartXY.h>
 #include <vtkCompositeRepresentation.h>
+#include <vtkPlot.h>
 #include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
@@ -43,6 +49,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QGroupBox>
+#include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
@@ -372,14 +379,19 @@ void pqDualVisibilityPanelTest::run()
   if (this->check(
         chart && pwf && dragged > 0, "the PET editor's chart widget and its SUV 10 point"))
   {
-    // The x axis is the colour map's range where the editor has one (PET: 0 to 20 SUV).
+    // The x axis is the PET histogram's range (the panel holds it there; here the data range,
+    // as the preset's end points).
     double range[2];
-    pwf->GetRange(range);
-    if (vtkScalarsToColors* stc = editor->scalarsToColors())
-    {
-      range[0] = stc->GetRange()[0];
-      range[1] = stc->GetRange()[1];
-    }
+    panel->editorChart(pqDualVisibilityPanel::PET)->axisRange(range);
+    vtkTable* shown = panel->histogramTable();
+    auto* histogramRange = shown
+      ? vtkDataArray::SafeDownCast(shown->GetFieldData()->GetAbstractArray("PET histogram range"))
+      : nullptr;
+    this->check(histogramRange && range[0] == histogramRange->GetComponent(0, 0) &&
+        range[1] == histogramRange->GetComponent(1, 0),
+      QString("the PET editor's x axis is the PET histogram range (%1 to %2)")
+        .arg(range[0])
+        .arg(range[1]));
     const double border = 8.0;
     const int* size = chart->renderWindow()->GetSize();
     const double ratio = chart->devicePixelRatioF();
@@ -467,6 +479,8 @@ void pqDualVisibilityPanelTest::run()
   this->checkBusyIndicator(view);
   this->checkFractionSwitch(view);
   this->checkHistogramSettings(view, display);
+  this->checkAxisAndDataHistograms(view, display);
+  this->checkRenderProgress(view);
   this->checkROIOutsideView(view, display);
   this->checkMakeRangeVisible(view, display);
   this->checkCancel(view, display);
@@ -626,6 +640,187 @@ void pqDualVisibilityPanelTest::checkHistogramSettings(pqView* view, vtkSMProxy*
   high->setValue(15.0);
   QCoreApplication::processEvents();
   this->check(range() == std::vector<double>{ 0, 15 }, "0 to 15 again: " + Join(range()));
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkAxisAndDataHistograms(pqView* view, vtkSMProxy* display)
+{
+  // Left by checkHistogramSettings at PETHistogramRange 0 15, narrower than the PET's
+  // transfer function: the editor's x axis follows the histogram, not the function.
+  pqDualVisibilityPanel* panel = this->Panel;
+  pqTransferFunctionWidget* editor = panel->editor(pqDualVisibilityPanel::PET);
+  pqDualVisibilityEditorChart* petChart = panel->editorChart(pqDualVisibilityPanel::PET);
+  auto* chart = editor->findChild<QVTKOpenGLNativeWidget*>("1QVTKWidget0");
+  auto* toggle = panel->findChild<QCheckBox*>("DataHistograms");
+  pqUndoStack* undo = pqApplicationCore::instance()->getUndoStack();
+  if (!this->check(petChart && chart && toggle && undo, "the editor chart and the toggle"))
+  {
+    return;
+  }
+  auto settle = [&]()
+  {
+    editor->render();
+    for (int i = 0; i < 5; ++i)
+    {
+      QCoreApplication::processEvents();
+      QThread::msleep(50);
+    }
+  };
+  this->render(view);
+  settle();
+  double axis[2];
+  petChart->axisRange(axis);
+  double function[2];
+  editor->piecewiseFunction()->GetRange(function);
+  this->check(function[1] > 15.5,
+    QString("the PET opacity function reaches past the histogram "
+            "range (%1 to %2)")
+      .arg(function[0])
+      .arg(function[1]));
+  this->check(axis[0] == 0.0 && axis[1] == 15.0,
+    QString("the PET editor's x axis is the histogram range 0 to 15, not the function's: %1 to "
+            "%2")
+      .arg(axis[0])
+      .arg(axis[1]));
+  // The chart really maps by it: Shift + drag between the pixels of SUV 3 and SUV 11 on that
+  // axis picks about that range.
+  const int* size = chart->renderWindow()->GetSize();
+  const double ratio = chart->devicePixelRatioF();
+  const double border = 8.0;
+  auto toPixel = [&](double x)
+  {
+    const double px = border + (x - axis[0]) / (axis[1] - axis[0]) * (size[0] - 2 * border);
+    return QPoint(static_cast<int>(std::lround(px / ratio)), chart->height() / 2);
+  };
+  auto shifted = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons buttons)
+  {
+    QMouseEvent event(type, at, chart->mapToGlobal(at), Qt::LeftButton, buttons, Qt::ShiftModifier);
+    QCoreApplication::sendEvent(chart, &event);
+    QCoreApplication::processEvents();
+  };
+  shifted(QEvent::MouseButtonPress, toPixel(3.0), Qt::LeftButton);
+  shifted(QEvent::MouseMove, toPixel(11.0), Qt::LeftButton);
+  shifted(QEvent::MouseButtonRelease, toPixel(11.0), Qt::NoButton);
+  auto* low = panel->findChild<QDoubleSpinBox*>("PETRangeLow");
+  auto* high = panel->findChild<QDoubleSpinBox*>("PETRangeHigh");
+  const double pixel = (axis[1] - axis[0]) / (size[0] - 2 * border) * ratio;
+  this->check(low && high && std::abs(low->value() - 3.0) <= 2 * pixel + 0.01 &&
+      std::abs(high->value() - 11.0) <= 2 * pixel + 0.01,
+    QString("Shift + drag on the 0-15 axis from SUV 3 to 11 picked %1 to %2")
+      .arg(low ? low->value() : -1)
+      .arg(high ? high->value() : -1));
+
+  // The data histograms: off, then on from the panel's toggle (an undo set).
+  this->check(!toggle->isChecked() && petChart->dataBars() == nullptr &&
+      vtkSMPropertyHelper(display, "DataHistograms").GetAsInt() == 0,
+    "no data histogram drawn before it is asked for");
+  const QImage without = chart->grabFramebuffer();
+  toggle->click();
+  QCoreApplication::processEvents();
+  this->check(vtkSMPropertyHelper(display, "DataHistograms").GetAsInt() == 1 &&
+      undo->undoLabel().contains("data histograms"),
+    "the toggle set the display's DataHistograms, in an undo set: " + undo->undoLabel());
+  this->render(view);
+  settle();
+  vtkTable* table = panel->histogramTable();
+  for (int m = 0; m < 2; ++m)
+  {
+    const auto modality = static_cast<pqDualVisibilityPanel::Modality>(m);
+    const QString name = m == 0 ? "CT" : "PET";
+    auto* voxels = table
+      ? vtkDataArray::SafeDownCast(table->GetColumnByName((name + " voxels").toUtf8().data()))
+      : nullptr;
+    vtkTable* bars = panel->editorChart(modality)->dataBars();
+    // On a log scale: log10(1 + count) over that of the most populous bin.
+    double highest = 0.0, sum = 0.0;
+    for (vtkIdType r = 0; voxels && r < voxels->GetNumberOfTuples(); ++r)
+    {
+      highest = std::max(highest, std::log10(1.0 + voxels->GetComponent(r, 0)));
+      sum += voxels->GetComponent(r, 0);
+    }
+    bool heights =
+      bars && voxels && highest > 0 && bars->GetNumberOfRows() == voxels->GetNumberOfTuples();
+    for (vtkIdType r = 0; heights && r < bars->GetNumberOfRows(); ++r)
+    {
+      heights = std::abs(bars->GetValue(r, 1).ToDouble() -
+                  std::log10(1.0 + voxels->GetComponent(r, 0)) / highest) < 1e-12;
+    }
+    this->check(heights,
+      QString("the %1 data bars are the table's '%1 voxels' on a log scale over the largest "
+              "bin (%2 voxels in all)")
+        .arg(name)
+        .arg(sum));
+  }
+  if (vtkChartXY* xy = petChart->chart())
+  {
+    QStringList plots;
+    for (vtkIdType i = 0; i < xy->GetNumberOfPlots(); ++i)
+    {
+      vtkPlot* plot = xy->GetPlot(i);
+      double b[4] = { 0, 0, 0, 0 };
+      plot->GetBounds(b);
+      vtkAbstractContextItem* parent = plot->GetParent();
+      plots << QString("%1 visible %2 stack %3 bounds %4 %5 %6 %7")
+                 .arg(plot->GetClassName())
+                 .arg(plot->GetVisible())
+                 .arg(parent ? parent->GetItemIndex(plot) : -1)
+                 .arg(b[0])
+                 .arg(b[1])
+                 .arg(b[2])
+                 .arg(b[3]);
+    }
+    this->Log << "PET editor plots: " + plots.join("; ");
+  }
+  const QImage with = chart->grabFramebuffer();
+  without.save(QDir(this->Output).filePath("pet_editor_without_data_histogram.png"));
+  with.save(QDir(this->Output).filePath("pet_editor_with_data_histogram.png"));
+  this->check(!without.isNull() && with != without, "the PET editor's chart changed");
+  undo->undo();
+  QCoreApplication::processEvents();
+  this->render(view);
+  this->check(!toggle->isChecked() && petChart->dataBars() == nullptr,
+    "Edit > Undo turned the data histograms off again, in the panel too");
+  undo->redo();
+  QCoreApplication::processEvents();
+  this->render(view);
+  this->check(toggle->isChecked() && petChart->dataBars() != nullptr,
+    "Edit > Redo brought them back (left on for the screenshot)");
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityPanelTest::checkRenderProgress(pqView* view)
+{
+  // A still render shows ParaView's own progress bar with our message, painted before the
+  // render; an interactive render does not.
+  pqProgressManager* progress = pqApplicationCore::instance()->getProgressManager();
+  auto* widget = this->Panel->window()->findChild<pqProgressWidget*>();
+  QStringList seen;
+  QString painted;
+  auto connection = QObject::connect(progress, &pqProgressManager::progress, this,
+    [&](const QString& message, int value)
+    {
+      seen << QString("%1 (%2)").arg(message).arg(value);
+      if (message == pqDualVisibilityRenderProgress::message() && widget)
+      {
+        auto* label = widget->findChild<QLabel*>();
+        painted = label ? label->text() : QString();
+      }
+    });
+  this->render(view);
+  const bool shown = seen.contains(pqDualVisibilityRenderProgress::message() + " (1)");
+  this->check(shown && painted == pqDualVisibilityRenderProgress::message(),
+    "a still render showed ParaView's progress bar with '" +
+      pqDualVisibilityRenderProgress::message() + "' (seen: " + seen.join("; ") +
+      "; the bar read: " + painted + ")");
+  auto* label = widget ? widget->findChild<QLabel*>() : nullptr;
+  this->check(label && label->text() != pqDualVisibilityRenderProgress::message(),
+    "... and the bar is back to its idle text after it: " + (label ? label->text() : QString()));
+  seen.clear();
+  view->getViewProxy()->InteractiveRender();
+  QCoreApplication::processEvents();
+  this->check(!seen.join(";").contains(pqDualVisibilityRenderProgress::message()),
+    "an interactive render does not show it: " + seen.join("; "));
+  QObject::disconnect(connection);
 }
 
 //-----------------------------------------------------------------------------

@@ -47,6 +47,8 @@ private:
   void checkBusyIndicator(pqView* view);
   void checkFractionSwitch(pqView* view);
   void checkHistogramSettings(pqView* view, vtkSMProxy* display);
+  void checkAxisAndDataHistograms(pqView* view, vtkSMProxy* display);
+  void checkRenderProgress(pqView* view);
   void checkROIOutsideView(pqView* view, vtkSMProxy* display);
   void checkMakeRangeVisible(pqView* view, vtkSMProxy* display);
   void checkCancel(pqView* view, vtkSMProxy* display);

@@ -2,57 +2,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityRangeSelector.h"
 
+#include "pqDualVisibilityEditorChart.h"
+
 #include <pqTransferFunctionWidget.h>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkChartXY.h>
-#include <vtkContextActor.h>
-#include <vtkContextScene.h>
 #include <vtkControlPointsItem.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkPropCollection.h>
 #include <vtkRect.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkVector.h>
 
 #include <QMouseEvent>
 
 #include <algorithm>
-
-namespace
-{
-// The chart the editor draws: the first vtkChartXY of a context actor in the widget's window.
-vtkChartXY* FindChart(QVTKOpenGLNativeWidget* widget)
-{
-  vtkRenderWindow* window = widget ? widget->renderWindow() : nullptr;
-  vtkRendererCollection* renderers = window ? window->GetRenderers() : nullptr;
-  if (!renderers)
-  {
-    return nullptr;
-  }
-  renderers->InitTraversal();
-  while (vtkRenderer* renderer = renderers->GetNextItem())
-  {
-    vtkPropCollection* props = renderer->GetViewProps();
-    props->InitTraversal();
-    while (vtkProp* prop = props->GetNextProp())
-    {
-      auto* actor = vtkContextActor::SafeDownCast(prop);
-      vtkContextScene* scene = actor ? actor->GetScene() : nullptr;
-      for (unsigned int i = 0; scene && i < scene->GetNumberOfItems(); ++i)
-      {
-        if (auto* chart = vtkChartXY::SafeDownCast(scene->GetItem(i)))
-        {
-          return chart;
-        }
-      }
-    }
-  }
-  return nullptr;
-}
-} // namespace
 
 //-----------------------------------------------------------------------------
 pqDualVisibilityRangeSelector::pqDualVisibilityRangeSelector(pqTransferFunctionWidget* editor)
@@ -70,7 +32,7 @@ bool pqDualVisibilityRangeSelector::valueAt(int x, double& value) const
 {
   // Mapped as the editor maps a click: through the control points item's own transform (the
   // chart's, with the item's shift and scale), from the scene's device pixels.
-  vtkChartXY* chart = FindChart(this->Chart);
+  vtkChartXY* chart = pqDualVisibilityEditorChart::FindChart(this->Chart);
   for (vtkIdType i = 0; chart && i < chart->GetNumberOfPlots(); ++i)
   {
     if (auto* points = vtkControlPointsItem::SafeDownCast(chart->GetPlot(i)))

@@ -1,0 +1,170 @@
+// SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqDualVisibilityEditorChart.h"
+
+#include <pqTransferFunctionWidget.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartXY.h>
+#include <vtkCommand.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkPen.h>
+#include <vtkPlotBar.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkTable.h>
+
+//-----------------------------------------------------------------------------
+pqDualVisibilityEditorChart::pqDualVisibilityEditorChart(pqTransferFunctionWidget* editor)
+  : QObject(editor)
+  , Widget(editor->findChild<QVTKOpenGLNativeWidget*>())
+{
+  this->DataPlot->GetBrush()->SetColorF(0.45, 0.45, 0.45, 0.35);
+  this->DataPlot->GetPen()->SetLineType(vtkPen::NO_PEN);
+  this->DataPlot->SetOffset(0.0f); // bars centred on the bin centres
+  this->DataPlot->SetSelectable(false);
+  this->DataPlot->SetInteractive(false);
+  this->DataPlot->SetVisible(false);
+  vtkRenderWindow* window = this->Widget ? this->Widget->renderWindow() : nullptr;
+  if (window)
+  {
+    this->StartObserver = window->AddObserver(
+      vtkCommand::StartEvent, this, &pqDualVisibilityEditorChart::applyAxisRange);
+  }
+  this->reattach();
+}
+
+//-----------------------------------------------------------------------------
+pqDualVisibilityEditorChart::~pqDualVisibilityEditorChart()
+{
+  vtkRenderWindow* window = this->Widget ? this->Widget->renderWindow() : nullptr;
+  if (window && this->StartObserver)
+  {
+    window->RemoveObserver(this->StartObserver);
+  }
+}
+
+//-----------------------------------------------------------------------------
+vtkChartXY* pqDualVisibilityEditorChart::FindChart(QVTKOpenGLNativeWidget* widget)
+{
+  vtkRenderWindow* window = widget ? widget->renderWindow() : nullptr;
+  vtkRendererCollection* renderers = window ? window->GetRenderers() : nullptr;
+  if (!renderers)
+  {
+    return nullptr;
+  }
+  renderers->InitTraversal();
+  while (vtkRenderer* renderer = renderers->GetNextItem())
+  {
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp())
+    {
+      auto* actor = vtkContextActor::SafeDownCast(prop);
+      vtkContextScene* scene = actor ? actor->GetScene() : nullptr;
+      for (unsigned int i = 0; scene && i < scene->GetNumberOfItems(); ++i)
+      {
+        if (auto* chart = vtkChartXY::SafeDownCast(scene->GetItem(i)))
+        {
+          return chart;
+        }
+      }
+    }
+  }
+  return nullptr;
+}
+
+//-----------------------------------------------------------------------------
+vtkChartXY* pqDualVisibilityEditorChart::chart() const
+{
+  return FindChart(this->Widget);
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityEditorChart::reattach()
+{
+  vtkChartXY* chart = this->chart();
+  if (!chart)
+  {
+    return;
+  }
+  bool present = false;
+  for (vtkIdType i = 0; i < chart->GetNumberOfPlots(); ++i)
+  {
+    present = present || chart->GetPlot(i) == this->DataPlot.Get();
+  }
+  if (!present)
+  {
+    // vtkChartXY files a plot under the corner its axes name and skips a plot that already
+    // names corner 0's: after the chart was cleared ours still would, and would not be drawn.
+    this->DataPlot->SetXAxis(nullptr);
+    this->DataPlot->SetYAxis(nullptr);
+    chart->AddPlot(this->DataPlot);
+    chart->SetBarWidthFraction(1.0f); // bars as wide as the bins (only ours is a chart plot)
+  }
+  // The chart paints its plots in their stacking order: ours at the bottom, under the
+  // editor's curve, bars and points.
+  if (vtkAbstractContextItem* stack = this->DataPlot->GetParent())
+  {
+    stack->Lower(stack->GetItemIndex(this->DataPlot));
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityEditorChart::setDataBars(vtkTable* bars, double binWidth)
+{
+  this->Bars = bars;
+  const bool visible = bars && bars->GetNumberOfColumns() >= 2 && bars->GetNumberOfRows() > 0;
+  if (visible)
+  {
+    this->DataPlot->SetInputData(bars, bars->GetColumnName(0), bars->GetColumnName(1));
+    this->DataPlot->SetWidth(static_cast<float>(binWidth));
+  }
+  this->DataPlot->SetVisible(visible);
+  this->DataPlot->Modified();
+  if (vtkChartXY* chart = this->chart())
+  {
+    chart->Modified();
+  }
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityEditorChart::setAxisRange(double low, double high)
+{
+  this->AxisRange[0] = low;
+  this->AxisRange[1] = high;
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityEditorChart::axisRange(double range[2]) const
+{
+  vtkChartXY* chart = this->chart();
+  range[0] = chart ? chart->GetAxis(vtkAxis::BOTTOM)->GetUnscaledMinimum() : 0.0;
+  range[1] = chart ? chart->GetAxis(vtkAxis::BOTTOM)->GetUnscaledMaximum() : 0.0;
+}
+
+//-----------------------------------------------------------------------------
+void pqDualVisibilityEditorChart::applyAxisRange()
+{
+  vtkChartXY* chart = this->chart();
+  if (!chart || !(this->AxisRange[1] > this->AxisRange[0]))
+  {
+    return;
+  }
+  // The chart's own update first: it puts the transfer function's range back when that changed.
+  chart->Update();
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  if (bottom->GetUnscaledMinimum() != this->AxisRange[0] ||
+    bottom->GetUnscaledMaximum() != this->AxisRange[1])
+  {
+    bottom->SetUnscaledRange(this->AxisRange[0], this->AxisRange[1]);
+    // The chart recomputes its plots' transforms when an axis is newer than itself.
+    bottom->Modified();
+    chart->GetAxis(vtkAxis::LEFT)->Modified();
+  }
+}
