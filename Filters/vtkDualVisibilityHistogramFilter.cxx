@@ -366,12 +366,14 @@ void vtkDualVisibilityHistogramFilter::GetROIBounds(double bounds[6])
   std::copy_n(this->Settings.GetROIBounds(), 6, bounds);
 }
 
+// Counted labels: stored and checked by dualvis::HistogramSettings, which names what it refuses.
 void vtkDualVisibilityHistogramFilter::SetCountedLabels(int count, const int* labels)
 {
-  std::vector<long long> values(labels, labels + std::max(count, 0));
-  if (std::any_of(values.begin(), values.end(), [](long long v) { return v < 0; }))
+  const std::vector<long long> values(labels, labels + std::max(count, 0));
+  const std::string problem = dualvis::HistogramSettings::CheckCountedLabels(values);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "Counted labels refused: labels are 0 or more.");
+    vtkErrorMacro(<< problem << ".");
     return;
   }
   if (this->Settings.SetCountedLabels(values))
@@ -398,14 +400,12 @@ void vtkDualVisibilityHistogramFilter::RemoveAllCountedLabels()
 
 int vtkDualVisibilityHistogramFilter::GetNumberOfCountedLabels()
 {
-  return static_cast<int>(this->Settings.GetCountedLabels().size());
+  return this->Settings.GetNumberOfCountedLabels();
 }
 
 int vtkDualVisibilityHistogramFilter::GetCountedLabel(int index)
 {
-  const auto& labels = this->Settings.GetCountedLabels();
-  return index >= 0 && index < static_cast<int>(labels.size()) ? static_cast<int>(labels[index])
-                                                               : -1;
+  return static_cast<int>(this->Settings.GetCountedLabel(index));
 }
 
 vtkTable* vtkDualVisibilityHistogramFilter::GetHistogramTable()

@@ -405,12 +405,14 @@ vtkImageData* vtkDualVisibilityVolumeMapper::GetLabelMap()
   return this->Internal->LabelMap;
 }
 
+// Counted labels: stored and checked by dualvis::HistogramSettings, which names what it refuses.
 void vtkDualVisibilityVolumeMapper::SetCountedLabels(int count, const int* labels)
 {
-  std::vector<long long> values(labels, labels + std::max(count, 0));
-  if (std::any_of(values.begin(), values.end(), [](long long v) { return v < 0; }))
+  const std::vector<long long> values(labels, labels + std::max(count, 0));
+  const std::string problem = dualvis::HistogramSettings::CheckCountedLabels(values);
+  if (!problem.empty())
   {
-    vtkErrorMacro(<< "Counted labels refused: labels are 0 or more.");
+    vtkErrorMacro(<< problem << ".");
     return;
   }
   if (this->Settings.SetCountedLabels(values))
@@ -437,14 +439,12 @@ void vtkDualVisibilityVolumeMapper::RemoveAllCountedLabels()
 
 int vtkDualVisibilityVolumeMapper::GetNumberOfCountedLabels()
 {
-  return static_cast<int>(this->Settings.GetCountedLabels().size());
+  return this->Settings.GetNumberOfCountedLabels();
 }
 
 int vtkDualVisibilityVolumeMapper::GetCountedLabel(int index)
 {
-  const auto& labels = this->Settings.GetCountedLabels();
-  return index >= 0 && index < static_cast<int>(labels.size()) ? static_cast<int>(labels[index])
-                                                               : -1;
+  return static_cast<int>(this->Settings.GetCountedLabel(index));
 }
 
 vtkTable* vtkDualVisibilityVolumeMapper::GetHistogramTable()

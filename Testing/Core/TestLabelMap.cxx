@@ -181,6 +181,13 @@ TEST(LabelMap, CountedLabelsAreASortedSetAndNoneCountsAll)
   EXPECT_FALSE(settings.CountsLabel(0));
   EXPECT_FALSE(settings.SetCountedLabels({ 2, -1 })); // refused, kept
   EXPECT_EQ(settings.GetCountedLabels(), (std::vector<long long>{ 1, 4 }));
+  EXPECT_EQ(settings.GetNumberOfCountedLabels(), 2);
+  EXPECT_EQ(settings.GetCountedLabel(1), 4);
+  EXPECT_EQ(settings.GetCountedLabel(2), -1); // out of range
+  EXPECT_EQ(settings.GetCountedLabel(-1), -1);
+  EXPECT_EQ(HistogramSettings::CheckCountedLabels({ 0, 7 }), "");
+  EXPECT_EQ(HistogramSettings::CheckCountedLabels({ 2, -1 }),
+    "Counted labels refused: labels are 0 or more");
   EXPECT_TRUE(settings.SetCountedLabels({}));
   EXPECT_TRUE(settings.CountsLabel(7));
 }

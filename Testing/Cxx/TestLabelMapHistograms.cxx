@@ -365,6 +365,48 @@ TEST(LabelMap, CountedLabelsRestrictTheWholeHistograms)
   EXPECT_EQ(s.Scene.Mapper->GetCountedLabel(1), 4);
 }
 
+// Both producers keep the counted labels the settings keep (sorted, no repeats) and refuse a
+// negative one with the settings' message, keeping what they had.
+TEST(LabelMap, NegativeCountedLabelsAreRefusedByBothProducers)
+{
+  vtkNew<vtkDualVisibilityVolumeMapper> mapper;
+  vtkNew<vtkDualVisibilityHistogramFilter> cpu;
+  vtkNew<MessageRecorder> messages;
+  messages->Observe(mapper);
+  messages->Observe(cpu);
+  auto check = [&](auto* producer, const char* what)
+  {
+    const int labels[] = { 4, 1, 4 };
+    producer->SetCountedLabels(3, labels);
+    const vtkMTimeType set = producer->GetMTime();
+    ASSERT_EQ(producer->GetNumberOfCountedLabels(), 2) << what;
+    EXPECT_EQ(producer->GetCountedLabel(0), 1) << what;
+    EXPECT_EQ(producer->GetCountedLabel(1), 4) << what;
+    EXPECT_EQ(producer->GetCountedLabel(2), -1) << what << ": out of range";
+
+    messages->Errors.clear();
+    const int negative[] = { 2, -3 };
+    producer->SetCountedLabels(2, negative);
+    EXPECT_TRUE(messages->HasError("Counted labels refused: labels are 0 or more."))
+      << what << ": " << messages->Summary();
+    messages->Errors.clear();
+    producer->AddCountedLabel(-1);
+    EXPECT_TRUE(messages->HasError("Counted labels refused: labels are 0 or more."))
+      << what << ": " << messages->Summary();
+    EXPECT_EQ(producer->GetMTime(), set) << what << ": refused labels do not modify";
+    ASSERT_EQ(producer->GetNumberOfCountedLabels(), 2) << what << ": the old labels are kept";
+    EXPECT_EQ(producer->GetCountedLabel(1), 4) << what;
+
+    producer->AddCountedLabel(0);
+    EXPECT_EQ(producer->GetCountedLabel(0), 0) << what;
+    EXPECT_GT(producer->GetMTime(), set) << what;
+    producer->RemoveAllCountedLabels();
+    EXPECT_EQ(producer->GetNumberOfCountedLabels(), 0) << what;
+  };
+  check(mapper.Get(), "GPU mapper");
+  check(cpu.Get(), "CPU reference");
+}
+
 TEST(LabelMap, LabelsWithTheCuboidAndClipPlanes)
 {
   LabelScene s(20.0);

@@ -228,22 +228,38 @@ public:
   }
   ///@}
 
+  /// "" when @a labels may be counted (every label 0 or more), else why not.
+  static std::string CheckCountedLabels(const std::vector<long long>& labels)
+  {
+    if (std::any_of(labels.begin(), labels.end(), [](long long label) { return label < 0; }))
+    {
+      return "Counted labels refused: labels are 0 or more";
+    }
+    return "";
+  }
+
   ///@{
   /// With a label map: the label values whose samples the whole histograms count (the ROI box
   /// still applies); the per-label histograms count every label. Empty (the default): every
   /// label, 0 ("no structure") included. Kept sorted, without repeats; negative values are
-  /// refused (false, nothing changed).
+  /// refused (false, nothing changed; CheckCountedLabels says why).
   const std::vector<long long>& GetCountedLabels() const { return this->CountedLabels; }
   bool SetCountedLabels(std::vector<long long> labels)
   {
     std::sort(labels.begin(), labels.end());
     labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    if ((!labels.empty() && labels.front() < 0) || labels == this->CountedLabels)
+    if (!CheckCountedLabels(labels).empty() || labels == this->CountedLabels)
     {
       return false;
     }
     this->CountedLabels = labels;
     return true;
+  }
+  int GetNumberOfCountedLabels() const { return static_cast<int>(this->CountedLabels.size()); }
+  /// The counted label at @a index in increasing order; -1 where @a index is out of range.
+  long long GetCountedLabel(int index) const
+  {
+    return index >= 0 && index < this->GetNumberOfCountedLabels() ? this->CountedLabels[index] : -1;
   }
   /// Whether the whole histograms count label @a value.
   bool CountsLabel(long long value) const
