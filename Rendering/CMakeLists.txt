@@ -36,17 +36,15 @@ vtk_module_add_module(DualVisibility::Rendering
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
                   dualvisEmptySpace.cxx
-                  dualvisHistogramBuffer.cxx
                   dualvisLabelTexture.cxx
                   dualvisLevelOfDetail.cxx
-                  dualvisScreenBuffer.cxx
                   dualvisShaderHooks.cxx
+                  dualvisWindowStorageBuffer.cxx
   PRIVATE_HEADERS ${shader_headers}
                   dualvisEmptySpace.h
-                  dualvisHistogramBuffer.h
                   dualvisLabelTexture.h
                   dualvisLevelOfDetail.h
-                  dualvisScreenBuffer.h
-                  dualvisShaderHooks.h)
+                  dualvisShaderHooks.h
+                  dualvisWindowStorageBuffer.h)
 vtk_module_compile_options(DualVisibility::Rendering
   PRIVATE ${DUALVISIBILITY_WARNINGS})

@@ -4,15 +4,14 @@
 
 #include "dualvis/VisibilityMath.h"
 #include "dualvisEmptySpace.h"
-#include "dualvisHistogramBuffer.h"
 #include "dualvisHistogramTable.h"
 #include "dualvisImageGrid.h"
 #include "dualvisLabelMapInput.h"
 #include "dualvisLabelTexture.h"
 #include "dualvisLevelOfDetail.h"
-#include "dualvisScreenBuffer.h"
 #include "dualvisShaderHooks.h"
 #include "dualvisTransferFunctionCheck.h"
+#include "dualvisWindowStorageBuffer.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
@@ -69,7 +68,9 @@ struct vtkDualVisibilityVolumeMapper::Internals
 {
   vtkNew<vtkTable> Table;
   double Totals[MaximumInputs] = { 0.0, 0.0 };
-  dualvis::HistogramBuffer Buffer;
+  // What the ray caster adds visibility to: 32-bit words, zeroed before each draw, at the
+  // default binding 0 (vtkDualVisibilityDeclarations.glsl).
+  dualvis::WindowStorageBuffer Buffer{ 0, "histogram buffer" };
   dualvis::LevelOfDetailController LevelOfDetail;   // image sample distance per render (issue 9)
   dualvis::LevelOfDetailFrame Frame;                // what the render being drawn uses
   dualvis::RayCastShaderSource RayCastSource;       // for the hook check (also with ISD != 1)
@@ -102,7 +103,9 @@ struct vtkDualVisibilityVolumeMapper::Internals
     CountBehind
   };
   Pass CurrentPass = Pass::Single;
-  dualvis::ScreenBuffer Screen;
+  // One float per viewport pixel: the alpha image a RecordAlpha pass's rays write, or the
+  // T_front a CountBehind pass's rays read (vtkDualVisibilityScreenDeclarations.glsl).
+  dualvis::WindowStorageBuffer Screen{ 2, "screen buffer" };
   std::vector<float> Alpha;
   int AlphaSize[2] = { 0, 0 };
   bool AlphaRecorded = false;
@@ -1036,7 +1039,7 @@ void vtkDualVisibilityVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     reason = reason.empty() ? binning : reason;
     if (reason.empty())
     {
-      reason = internal.Buffer.Prepare(renWin, words);
+      reason = internal.Buffer.Prepare(renWin, std::vector<std::uint32_t>(words, 0u));
       prepared = true;
     }
     if (reason.empty() && labels)

@@ -1,19 +1,20 @@
 // SPDX-FileCopyrightText: Copyright (c) DualVisibility developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "dualvisHistogramBuffer.h"
+#include "dualvisWindowStorageBuffer.h"
 
 #include <vtkOpenGLRenderWindow.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace dualvis
 {
 namespace
 {
 // Drains OpenGL's error flags; "" if there were none.
-std::string TakeGLErrors(const char* during)
+std::string TakeGLErrors(const std::string& during)
 {
   std::ostringstream errors;
   for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
@@ -21,11 +22,18 @@ std::string TakeGLErrors(const char* during)
     errors << (errors.tellp() > 0 ? ", " : "") << "0x" << std::hex << e;
   }
   const std::string list = errors.str();
-  return list.empty() ? "" : std::string("OpenGL error ") + list + " " + during;
+  return list.empty() ? "" : "OpenGL error " + list + " " + during;
 }
 } // namespace
 
-std::string HistogramBuffer::Prepare(vtkOpenGLRenderWindow* window, std::size_t words)
+WindowStorageBuffer::WindowStorageBuffer(unsigned int binding, std::string name)
+  : Binding(binding)
+  , Name(std::move(name))
+{
+}
+
+std::string WindowStorageBuffer::PrepareBytes(
+  vtkOpenGLRenderWindow* window, const void* data, std::size_t bytes)
 {
   // Windows that are gone took their contexts, and so their buffers, with them.
   this->Buffers.remove_if([](const WindowBuffer& b) { return !b.Window; });
@@ -44,38 +52,42 @@ std::string HistogramBuffer::Prepare(vtkOpenGLRenderWindow* window, std::size_t 
     glGenBuffers(1, &b.Name);
   }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, b.Name);
-  const std::vector<GLuint> zeros(words, 0u);
-  if (b.Words != words)
+  if (b.Bytes != bytes)
   {
-    glBufferData(GL_SHADER_STORAGE_BUFFER, words * sizeof(GLuint), zeros.data(), GL_DYNAMIC_READ);
-    b.Words = words;
+    glBufferData(GL_SHADER_STORAGE_BUFFER, bytes, data, GL_DYNAMIC_READ);
+    b.Bytes = bytes;
   }
   else
   {
-    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, words * sizeof(GLuint), zeros.data());
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, bytes, data);
   }
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, b.Name);
-  return TakeGLErrors("preparing the histogram buffer");
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, this->Binding, b.Name);
+  return TakeGLErrors("preparing the " + this->Name);
 }
 
-std::string HistogramBuffer::ReadBack(std::vector<std::uint32_t>& words)
+std::string WindowStorageBuffer::ReadBackBytes(void* data)
 {
-  if (!this->Current)
-  {
-    return "the histogram buffer was not prepared";
-  }
   const WindowBuffer& b = *this->Current;
   this->Current = nullptr;
-  words.assign(b.Words, 0u);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, b.Name);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, b.Words * sizeof(GLuint), words.data());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, b.Bytes, data);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, this->Binding, 0);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  return TakeGLErrors("reading the histogram buffer back");
+  return TakeGLErrors("reading the " + this->Name + " back");
 }
 
-HistogramBuffer::~HistogramBuffer()
+void WindowStorageBuffer::Unbind()
+{
+  if (this->Current)
+  {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, this->Binding, 0);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    this->Current = nullptr;
+  }
+}
+
+WindowStorageBuffer::~WindowStorageBuffer()
 {
   for (WindowBuffer& buffer : this->Buffers)
   {
@@ -88,7 +100,7 @@ HistogramBuffer::~HistogramBuffer()
   }
 }
 
-void HistogramBuffer::Release(vtkWindow* window)
+void WindowStorageBuffer::Release(vtkWindow* window)
 {
   for (auto it = this->Buffers.begin(); it != this->Buffers.end(); ++it)
   {
