@@ -3,6 +3,7 @@
 #include "vtkUptakeStatisticsFilter.h"
 
 #include "dualvis/HistogramSettings.h" // Invert4x4, Determinant4x4
+#include "dualvis/LabelMap.h"          // NearestPoint
 #include "dualvis/UptakeStatistics.h"
 #include "dualvisImageGrid.h"
 #include "dualvisPipeline.h"
@@ -129,22 +130,6 @@ std::map<long long, std::string> LabelNames(vtkImageData* labelMap)
   return names;
 }
 
-// The nearest label-map point to continuous index @a q; false beyond half a voxel outside.
-bool NearestPoint(const double q[3], const int dims[3], vtkIdType& point)
-{
-  long long ijk[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    ijk[a] = static_cast<long long>(std::floor(q[a] + 0.5));
-    if (ijk[a] < 0 || ijk[a] >= dims[a])
-    {
-      return false;
-    }
-  }
-  point = ijk[0] + dims[0] * (ijk[1] + static_cast<long long>(dims[1]) * ijk[2]);
-  return true;
-}
-
 // Every PET point into the region of its label (label map) or into region 0 (no label map),
 // where @a inBox says it counts. Returns how many PET points fell inside the label map.
 long long SortIntoRegions(const dualvis::ImageGrid& pet, vtkImageData* labelMap,
@@ -189,8 +174,8 @@ long long SortIntoRegions(const dualvis::ImageGrid& pet, vtkImageData* labelMap,
         }
         double q[3];
         toLabel.Apply(i, j, k, q);
-        vtkIdType point;
-        if (NearestPoint(q, labelGrid.Dimensions, point))
+        long long point;
+        if (dualvis::NearestPoint(labelGrid.Dimensions, q, point))
         {
           ++overlapping;
           const long long label = static_cast<long long>(labels->GetComponent(point, 0));

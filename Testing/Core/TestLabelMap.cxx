@@ -111,6 +111,19 @@ TEST(LabelMap, NearestVoxelRoundsHalfUpAndStopsAtTheGrid)
   EXPECT_FALSE(NearestVoxel(dims, nan, v));
 }
 
+TEST(LabelMap, NearestPointIsTheNearestVoxelXFastest)
+{
+  const int dims[3] = { 5, 3, 2 }; // not a cube: each axis's stride tells
+  long long point = -7;
+  const double q[3] = { 3.6, 1.5, 0.7 }; // voxel (4, 2, 1)
+  ASSERT_TRUE(NearestPoint(dims, q, point));
+  EXPECT_EQ(point, 4 + 5 * (2 + 3 * 1));
+  const double beyond[3] = { 1, 2.5, 0 }; // y voxel 3 is outside a grid of 3
+  EXPECT_FALSE(NearestPoint(dims, beyond, point));
+  const double nan[3] = { 1, 1, std::numeric_limits<double>::quiet_NaN() };
+  EXPECT_FALSE(NearestPoint(dims, nan, point));
+}
+
 TEST(LabelMap, SlotAtWorldFollowsTheGridsDirection)
 {
   // 3 x 2 x 1 voxels, i along world +y, j along world -x, from (10, 0, 0).

@@ -61,6 +61,18 @@ inline bool NearestVoxel(const int dims[3], const double index[3], long long vox
   return true;
 }
 
+/// NearestVoxel as a point id (x fastest) of the grid of @a dims points; false outside it.
+inline bool NearestPoint(const int dims[3], const double index[3], long long& point)
+{
+  long long v[3];
+  if (!NearestVoxel(dims, index, v))
+  {
+    return false;
+  }
+  point = v[0] + dims[0] * (v[1] + static_cast<long long>(dims[1]) * v[2]);
+  return true;
+}
+
 /// A label map on its own grid: the slot of each point (x fastest), not owned.
 struct LabelMap
 {
@@ -72,13 +84,12 @@ struct LabelMap
   {
     double index[3];
     this->Grid.ToIndex(world, index);
-    long long v[3];
-    if (!this->Slots || !NearestVoxel(this->Grid.Dimensions, index, v))
+    long long point;
+    if (!this->Slots || !NearestPoint(this->Grid.Dimensions, index, point))
     {
       return 0;
     }
-    const int* d = this->Grid.Dimensions;
-    return this->Slots[v[0] + d[0] * (v[1] + static_cast<long long>(d[1]) * v[2])];
+    return this->Slots[point];
   }
 };
 
