@@ -2,7 +2,13 @@
 the server started and always stopped, its output kept, and a client pvpython run against it
 in a child process with a time limit (a hung ParaView call holds Python's lock, so no watchdog
 thread could run inside the client). Exit code 125 (skipped) only where mpiexec cannot start
-the processes here at all."""
+the processes here at all.
+
+A test script is its own client: run with `--client TAG`, it calls connect_client, builds its
+scenes and hands its results to finish_client; run as the test, it calls
+run_single_then_ranks, which runs that client once in a single process (a builtin session) and
+once against the ranks, and returns both results to compare."""
+import json
 import os
 import shutil
 import socket
@@ -117,3 +123,55 @@ def run_client(ranks, client_args, limit_s=240, server_args=()):
 
 def port_argument():
     return int(sys.argv[sys.argv.index("--port") + 1])
+
+
+def connect_client():
+    """In a client: connects to the server where `--port` was given (else the session is
+    builtin, a single process), prints and returns the number of ranks."""
+    from paraview import simple
+    if "--port" in sys.argv:
+        simple.Connect("127.0.0.1", port_argument())
+    ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    print("CLIENT connected: %d rank(s)" % ranks, flush=True)
+    return ranks
+
+
+def finish_client(results, path):
+    """In a client: writes `results` as JSON to `path`, disconnects and leaves at once."""
+    from paraview import simple
+    with open(path, "w") as f:
+        json.dump(results, f)
+    if "--port" in sys.argv:
+        simple.Disconnect()
+    print("CLIENT done", flush=True)
+    # The builtin client's teardown fails with GLXBadContext (X_GLXMakeCurrent) after all of the
+    # above has run and been written; not investigated (see the issue 13 note). Leave at once.
+    sys.stdout.flush()
+    os._exit(0)
+
+
+def run_single_then_ranks(script, ranks, tags, results_path, limit_s):
+    """Runs `pvpython script --client tags[0]` in a single process, then `--client tags[1]`
+    against `mpiexec -np ranks pvserver` (exit code 125 first where mpiexec cannot start them;
+    exit code 1, saying why, where either client fails). `results_path(tag)`: the JSON file
+    the client of that tag writes. Returns the two clients' results (single, ranks)."""
+    skip_unless_mpi(ranks)
+    pvpython = [shutil.which("pvpython") or "pvpython", "--force-offscreen-rendering"]
+    single = subprocess.run(pvpython + [os.path.abspath(script), "--client", tags[0]],
+                            capture_output=True, text=True, timeout=240)
+    print(single.stdout[-3000:] + single.stderr[-3000:])
+    if single.returncode != 0:
+        print("FAILED: the single-process client failed (exit code %d)" % single.returncode)
+        sys.exit(1)
+    failed, out, said = run_client(ranks, [os.path.abspath(script), "--client", tags[1]],
+                                   limit_s=limit_s)
+    print(out[-6000:])
+    print("pvserver said:\n" + said[-3000:])
+    if failed:
+        print("FAILED: " + failed)
+        sys.exit(1)
+    results = []
+    for tag in tags:
+        with open(results_path(tag)) as f:
+            results.append(json.load(f))
+    return results[0], results[1]

@@ -12,9 +12,7 @@ issue 8: the source's ranks once disagreed on whether to execute).
 
 The server and the clients are started and stopped here (dualvis_mpi); exit code 125 only
 where mpiexec cannot start N processes."""
-import json
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -52,16 +50,16 @@ def top_camera(view):
     view.CameraParallelProjection = 0
 
 
+def results_path(tag):
+    return os.path.join(OUTPUT, "mpi_%s.json" % tag)
+
+
 def client(tag):
     from paraview import simple
     from dualvisibility import pv
     import dualvis_pvtest as t
 
-    if "--port" in sys.argv:
-        simple.Connect("127.0.0.1", dualvis_mpi.port_argument())
-    ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    print("CLIENT connected: %d rank(s)" % ranks, flush=True)
-    results = {"ranks": ranks}
+    results = {"ranks": dualvis_mpi.connect_client()}
 
     def take(name, display, view):
         print("CLIENT rendering " + name, flush=True)
@@ -93,15 +91,7 @@ def client(tag):
     whole = pv.show_pair(ct, pet, view, ct_array="HU", colour_bars=False)
     top_camera(view)
     take("non_split_top", whole, view)
-    with open(os.path.join(OUTPUT, "mpi_%s.json" % tag), "w") as f:
-        json.dump(results, f)
-    if "--port" in sys.argv:
-        simple.Disconnect()
-    print("CLIENT done", flush=True)
-    # The builtin client's teardown fails with GLXBadContext (X_GLXMakeCurrent) after all of the
-    # above has run and been written; not investigated (see the issue 13 note). Leave at once.
-    sys.stdout.flush()
-    os._exit(0)
+    dualvis_mpi.finish_client(results, results_path(tag))
 
 
 def compare(single, many, ranks):
@@ -148,25 +138,8 @@ if "--client" in sys.argv:
     sys.exit(0)
 
 ranks = int(sys.argv[1])
-dualvis_mpi.skip_unless_mpi(ranks)
-pvpython = [__import__("shutil").which("pvpython") or "pvpython", "--force-offscreen-rendering"]
-single = subprocess.run(pvpython + [os.path.abspath(__file__), "--client", "single%d" % ranks],
-                        capture_output=True, text=True, timeout=240)
-print(single.stdout[-3000:] + single.stderr[-3000:])
-if single.returncode != 0:
-    print("FAILED: the single-process client failed (exit code %d)" % single.returncode)
-    sys.exit(1)
-failed, out, said = dualvis_mpi.run_client(
-    ranks, [os.path.abspath(__file__), "--client", "ranks%d" % ranks], limit_s=400)
-print(out[-6000:])
-print("pvserver said:\n" + said[-3000:])
-if failed:
-    print("FAILED: " + failed)
-    sys.exit(1)
+single_results, many_results = dualvis_mpi.run_single_then_ranks(
+    __file__, ranks, ("single%d" % ranks, "ranks%d" % ranks), results_path, limit_s=400)
 import dualvis_pvtest  # noqa: E402  (after the clients: it imports paraview.simple)
-with open(os.path.join(OUTPUT, "mpi_single%d.json" % ranks)) as f:
-    single_results = json.load(f)
-with open(os.path.join(OUTPUT, "mpi_ranks%d.json" % ranks)) as f:
-    many_results = json.load(f)
 compare(single_results, many_results, ranks)
 dualvis_pvtest.finish("test_mpi_histograms (%d ranks)" % ranks)

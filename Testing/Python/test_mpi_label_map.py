@@ -11,9 +11,7 @@ whole histogram (exactly, in fixed point). A label source that gives the ranks d
 used to be added up into wrong structures; one process takes it as it is.
 
 Exit code 125 only where mpiexec cannot start 2 processes."""
-import json
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -60,15 +58,16 @@ if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
 out = self.GetOutput()""")
 
 
+def results_path(tag):
+    return os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag)
+
+
 def client(tag):
     from paraview import simple
     from dualvisibility import pv
     import dualvis_pvtest as t
 
-    if "--port" in sys.argv:
-        simple.Connect("127.0.0.1", dualvis_mpi.port_argument())
-    ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    print("CLIENT connected: %d rank(s)" % ranks, flush=True)
+    ranks = dualvis_mpi.connect_client()
     phantom, view, display = t.phantom_scene()
     labels = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
                                        ScriptRequestInformation=LABEL_INFORMATION,
@@ -85,15 +84,7 @@ def client(tag):
                                       Script=MIXED_LABEL_SCRIPT)
     pv.set_label_map(display, mixed)
     results["mixed reason"] = t.reason_of(pv.histogram_table(display, view))
-    with open(os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag), "w") as f:
-        json.dump(results, f)
-    if "--port" in sys.argv:
-        simple.Disconnect()
-    print("CLIENT done", flush=True)
-    # As in test_mpi_histograms: the builtin client's teardown fails with GLXBadContext after
-    # all of the above has been written. Leave at once.
-    sys.stdout.flush()
-    os._exit(0)
+    dualvis_mpi.finish_client(results, results_path(tag))
 
 
 def fixed(values):
@@ -150,25 +141,8 @@ if "--client" in sys.argv:
     client(sys.argv[sys.argv.index("--client") + 1])
     sys.exit(0)
 
-dualvis_mpi.skip_unless_mpi(RANKS)
-pvpython = [__import__("shutil").which("pvpython") or "pvpython", "--force-offscreen-rendering"]
-single = subprocess.run(pvpython + [os.path.abspath(__file__), "--client", "single"],
-                        capture_output=True, text=True, timeout=240)
-print(single.stdout[-3000:] + single.stderr[-3000:])
-if single.returncode != 0:
-    print("FAILED: the single-process client failed (exit code %d)" % single.returncode)
-    sys.exit(1)
-failed, out, said = dualvis_mpi.run_client(
-    RANKS, [os.path.abspath(__file__), "--client", "ranks"], limit_s=300)
-print(out[-6000:])
-print("pvserver said:\n" + said[-3000:])
-if failed:
-    print("FAILED: " + failed)
-    sys.exit(1)
+single_results, many_results = dualvis_mpi.run_single_then_ranks(
+    __file__, RANKS, ("single", "ranks"), results_path, limit_s=300)
 import dualvis_pvtest  # noqa: E402  (after the clients: it imports paraview.simple)
-with open(os.path.join(OUTPUT, "mpi_label_map_single.json")) as f:
-    single_results = json.load(f)
-with open(os.path.join(OUTPUT, "mpi_label_map_ranks.json")) as f:
-    many_results = json.load(f)
 compare(single_results, many_results)
 dualvis_pvtest.finish("test_mpi_label_map (%d ranks)" % RANKS)

@@ -8,10 +8,11 @@ Exits 125 (skipped) where ../shared/data/STS_001 is absent."""
 import os
 import sys
 
-import numpy
 from paraview import servermanager
 from paraview.simple import LoadPlugin, OutputPort
-from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dualvis_contours  # noqa: E402
 
 LoadPlugin(os.environ["DUALVISIBILITY_PLUGIN"], remote=False, ns=globals())
 from dualvisibility import vtkRTStructureSetReader  # noqa: E402,F401 (the wrapped class imports)
@@ -52,27 +53,12 @@ rtstruct = RTStructureSetReader(FileName=structures, ReferenceGrid=ct)  # noqa: 
 rtstruct.UpdatePipeline()
 
 # The contours' own volume from output 0's points: one closed polyline per contour.
-contours = servermanager.Fetch(rtstruct, idx=0)
-points = vtk_to_numpy(contours.GetPoints().GetData())
-lines = contours.GetLines()
-ids = vtk_to_numpy(lines.GetConnectivityArray())
-offsets = vtk_to_numpy(lines.GetOffsetsArray())
-area_by_z = {}
-for c in range(lines.GetNumberOfCells()):
-    xyz = points[ids[offsets[c]:offsets[c + 1] - 1]]  # the repeated first point left out
-    x, y = xyz[:, 0], xyz[:, 1]
-    area = 0.5 * abs(numpy.dot(x, numpy.roll(y, -1)) - numpy.dot(numpy.roll(x, -1), y))
-    z = round(float(xyz[0, 2]), 2)
-    area_by_z[z] = area_by_z.get(z, 0.0) + area
-planes = sorted(area_by_z)
-gap = float(numpy.median(numpy.diff(planes)))
-contour_ml = sum(area_by_z.values()) * gap / 1000.0
-check(lines.GetNumberOfCells() == 32, "%d contours, 32 expected" % lines.GetNumberOfCells())
+contour = dualvis_contours.contour_volume(servermanager.Fetch(rtstruct, idx=0))
+contour_ml = contour.ml
+check(contour.contours == 32, "%d contours, 32 expected" % contour.contours)
 
 labels = servermanager.Fetch(rtstruct, idx=1)
-label = vtk_to_numpy(labels.GetPointData().GetArray("Label"))
-spacing = labels.GetSpacing()
-label_ml = int((label == 1).sum()) * spacing[0] * spacing[1] * spacing[2] / 1000.0
+label_ml = dualvis_contours.label_volume_ml(labels, 1)
 check(labels.GetNumberOfPoints() == 198 * 202 * 59, "the label map is not on the CT grid")
 check(abs(label_ml - contour_ml) < 0.05 * contour_ml,
       "label %.2f mL against the contours' %.2f mL" % (label_ml, contour_ml))
@@ -89,4 +75,4 @@ if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)
 print("ok: GTV_Mass_PET on the CT grid %.2f mL, contours %.2f mL (gap %.2f mm, %d planes)"
-      % (label_ml, contour_ml, gap, len(planes)))
+      % (label_ml, contour_ml, contour.gap, contour.planes))

@@ -22,7 +22,9 @@ from paraview import servermanager
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "examples", "Python"))
+import dualvis_contours  # noqa: E402
 import sts001_tumour as example  # noqa: E402
 
 study = os.path.join(os.environ.get("DUALVISIBILITY_DATA_DIR", ""), "STS_001")
@@ -66,23 +68,6 @@ def labels_at(points, labels):
     result = numpy.zeros(len(points), dtype=numpy.int64)
     result[inside] = values[flat[inside]]
     return result
-
-
-def contour_volume_ml(contours):
-    """The contours' own volume: shoelace area per plane x the median gap between planes."""
-    points = vtk_to_numpy(contours.GetPoints().GetData())
-    lines = contours.GetLines()
-    ids = vtk_to_numpy(lines.GetConnectivityArray())
-    offsets = vtk_to_numpy(lines.GetOffsetsArray())
-    area_by_z = {}
-    for c in range(lines.GetNumberOfCells()):
-        xyz = points[ids[offsets[c]:offsets[c + 1] - 1]]  # the repeated first point left out
-        x, y = xyz[:, 0], xyz[:, 1]
-        area = 0.5 * abs(numpy.dot(x, numpy.roll(y, -1)) - numpy.dot(numpy.roll(x, -1), y))
-        z = round(float(xyz[0, 2]), 2)
-        area_by_z[z] = area_by_z.get(z, 0.0) + area
-    gap = float(numpy.median(numpy.diff(sorted(area_by_z))))
-    return sum(area_by_z.values()) * gap / 1000.0
 
 
 output = os.path.join(os.environ.get("DUALVISIBILITY_TEST_OUTPUT", "/tmp"), "sts001_tumour")
@@ -138,10 +123,8 @@ except ValueError as error:
           "refused with: %s" % error)
 
 # The GTV's volume against the contours' own.
-contour_ml = contour_volume_ml(servermanager.Fetch(result["rtstruct"], idx=0))
-spacing = labels.GetSpacing()
-label_ml = int((vtk_to_numpy(labels.GetPointData().GetArray("Label")) == 1).sum()) \
-    * spacing[0] * spacing[1] * spacing[2] / 1000.0
+contour_ml = dualvis_contours.contour_volume(servermanager.Fetch(result["rtstruct"], idx=0)).ml
+label_ml = dualvis_contours.label_volume_ml(labels, 1)
 print("GTV volume: contours %.2f mL, label map %.2f mL, PET voxels %.2f mL"
       % (contour_ml, label_ml, row["Region volume (mL)"]))
 check(abs(label_ml - contour_ml) < 0.05 * contour_ml, "label map %.2f mL" % label_ml)
