@@ -114,36 +114,41 @@ bool IsBoxOutsideFrustum(
   return false;
 }
 
-// What the ranks' fixed-point sums are laid out by: the table's columns (bins, modalities,
-// structures) and the label map's values. Ranks that count into different slots cannot be
-// added up: one rank's structure would land in another's.
-unsigned long long CountingLayoutSignature(vtkTable* table, vtkImageData* labels)
+// FNV-1a of @a bytes at @a data, continuing from @a hash.
+unsigned long long AddToHash(unsigned long long hash, const void* data, std::size_t bytes)
 {
-  unsigned long long hash = 14695981039346656037ull; // FNV-1a
-  auto add = [&hash](const void* data, std::size_t bytes)
+  const auto* byte = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i)
   {
-    const auto* byte = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < bytes; ++i)
-    {
-      hash = (hash ^ byte[i]) * 1099511628211ull;
-    }
-  };
-  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
-  {
-    const char* name = table->GetColumnName(c);
-    add(name ? name : "", name ? std::strlen(name) + 1 : 1);
+    hash = (hash ^ byte[i]) * 1099511628211ull;
   }
+  return hash;
+}
+constexpr unsigned long long EmptyHash = 14695981039346656037ull; // FNV-1a's offset basis
+
+// The array a label map's labels come from: its scalars, else its first array.
+vtkDataArray* LabelValues(vtkImageData* labels)
+{
   vtkDataArray* values = labels ? labels->GetPointData()->GetScalars() : nullptr;
   if (!values && labels && labels->GetPointData()->GetNumberOfArrays() > 0)
   {
     values = labels->GetPointData()->GetArray(0);
   }
-  if (values && values->GetNumberOfTuples() > 0)
+  return values;
+}
+
+// What the ranks' fixed-point sums are laid out by: the table's columns (bins, modalities,
+// structures) and the label map's values (@a labelValuesHash). Ranks that count into
+// different slots cannot be added up: one rank's structure would land in another's.
+unsigned long long CountingLayoutSignature(vtkTable* table, unsigned long long labelValuesHash)
+{
+  unsigned long long hash = EmptyHash;
+  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
   {
-    add(values->GetVoidPointer(0),
-      static_cast<std::size_t>(values->GetNumberOfValues()) * values->GetDataTypeSize());
+    const char* name = table->GetColumnName(c);
+    hash = AddToHash(hash, name ? name : "", name ? std::strlen(name) + 1 : 1);
   }
-  return hash;
+  return AddToHash(hash, &labelValuesHash, sizeof(labelValuesHash));
 }
 
 // A source that ignores the piece request gives every rank the whole volume: ranks other
@@ -888,7 +893,7 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
   const unsigned long long none = std::numeric_limits<unsigned long long>::max();
   const unsigned long long signature = sums.empty()
     ? none
-    : CountingLayoutSignature(this->Mapper->GetHistogramTable(), this->LabelCache);
+    : CountingLayoutSignature(this->Mapper->GetHistogramTable(), this->LabelValuesSignature());
   const unsigned long long forHighest = sums.empty() ? 0 : signature;
   unsigned long long lowest = none, highest = 0;
   controller->AllReduce(&signature, &lowest, 1, vtkCommunicator::MIN_OP);
@@ -914,6 +919,25 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
   }
   this->Publish(this->Mapper->GetHistogramTable(), this->RenderView);
   return "";
+}
+
+unsigned long long vtkDualVisibilityVolumeRepresentation::LabelValuesSignature()
+{
+  // A label map on a CT grid can be 100 MB or more: hashed once per change, not per render.
+  vtkDataArray* values = LabelValues(this->LabelCache);
+  if (!values || values->GetNumberOfTuples() == 0)
+  {
+    return 0;
+  }
+  HashedArray& hashed = this->HashedLabelValues;
+  if (hashed.Array != values || hashed.Time != values->GetMTime())
+  {
+    hashed.Array = values;
+    hashed.Time = values->GetMTime();
+    hashed.Hash = AddToHash(EmptyHash, values->GetVoidPointer(0),
+      static_cast<std::size_t>(values->GetNumberOfValues()) * values->GetDataTypeSize());
+  }
+  return hashed.Hash;
 }
 
 std::string vtkDualVisibilityVolumeRepresentation::ROIOutsideViewNote()

@@ -64,6 +64,7 @@
 
 class vtkActor;
 class vtkColorTransferFunction;
+class vtkDataArray;
 class vtkDualVisibilityVolumeMapper;
 class vtkImageData;
 class vtkMatrix4x4;
@@ -219,6 +220,17 @@ protected:
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
   double PETDataRange[2] = { 0, -1 }; // this rank's, for the ranks' common histogram range
   unsigned long LabelSize = 0;
+  /// Several MPI ranks: the hash of the label map's values that CountAcrossRanks compares
+  /// across the ranks after every render, computed again only when the values change (another
+  /// array, or the array modified). 0 without values.
+  unsigned long long LabelValuesSignature();
+  struct HashedArray
+  {
+    vtkWeakPointer<vtkDataArray> Array;
+    vtkMTimeType Time = 0;
+    unsigned long long Hash = 0;
+  };
+  HashedArray HashedLabelValues;
   std::string LabelMapIgnoredReason; // the label map input is not image data
   std::string PETArrayName;
   std::string PETIgnoredReason; // the PET input is not image data

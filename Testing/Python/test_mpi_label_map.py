@@ -8,7 +8,10 @@ included), the PET and CT visibility on 2 ranks: totals within 0.5 % of the sing
 the L1 distance of the normalised columns within 0.01; on both, the sum over labels is the
 whole histogram (exactly, in fixed point). A label source that gives the ranks different maps
 (its boxes on the first rank only) makes the table invalid, naming the cause, where the sums
-used to be added up into wrong structures; one process takes it as it is.
+used to be added up into wrong structures; one process takes it as it is. So does the first
+source once its script is changed to move the structures on all ranks but the first (the
+same structures, so only the maps' values differ: the ranks compare them again after a
+change), and it is valid again once changed back.
 
 Exit code 125 only where mpiexec cannot start 2 processes."""
 import os
@@ -57,6 +60,14 @@ if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
     boxes = []
 out = self.GetOutput()""")
 
+# The same structures, moved by 40 mm in x on the ranks other than the first: the ranks' tables
+# have the same columns, and only the label maps' values tell the maps apart.
+MOVED_LABEL_SCRIPT = LABEL_SCRIPT.replace("out = self.GetOutput()", """\
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
+    boxes = [(v, (lo[0] + 40,) + lo[1:], (hi[0] + 40,) + hi[1:]) for v, lo, hi in boxes]
+out = self.GetOutput()""")
+
 
 def results_path(tag):
     return os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag)
@@ -79,6 +90,15 @@ def client(tag):
     results = {"ranks": ranks, "reason": t.reason_of(table),
                "names": [n for n, _ in pv.label_names(table)],
                "columns": pv.table_columns(table)}
+    # The same source changed so that the ranks hold different maps of the same structures
+    # (moved on the ranks but the first), then changed back: the ranks' maps are compared
+    # again after each change.
+    labels.Script = MOVED_LABEL_SCRIPT
+    results["changed reason"] = t.reason_of(pv.histogram_table(display, view))
+    labels.Script = LABEL_SCRIPT
+    restored = pv.histogram_table(display, view)
+    results["restored reason"] = t.reason_of(restored)
+    results["restored names"] = [n for n, _ in pv.label_names(restored)]
     mixed = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
                                       ScriptRequestInformation=LABEL_INFORMATION,
                                       Script=MIXED_LABEL_SCRIPT)
@@ -112,6 +132,15 @@ def compare(single, many):
     check("different label maps" in many["mixed reason"],
           "%d ranks holding different label maps: %r (expected invalid, naming the label maps)"
           % (RANKS, many["mixed reason"]))
+    check(single["changed reason"] == "" and single["restored reason"] == "",
+          "single process, label map changed: %r, changed back: %r"
+          % (single["changed reason"], single["restored reason"]))
+    check("different label maps" in many["changed reason"],
+          "%d ranks, the structures moved on all ranks but the first: %r (expected invalid)"
+          % (RANKS, many["changed reason"]))
+    check(many["restored reason"] == "" and many["restored names"] == many["names"],
+          "%d ranks, the label map changed back: %r, structures %s"
+          % (RANKS, many["restored reason"], many["restored names"]))
     if not check(many["reason"] == "", "%d ranks invalid: %r" % (RANKS, many["reason"])):
         return
     want = ["no structure", "label 1", "label 9"]
