@@ -8,12 +8,13 @@ included), the PET and CT visibility on 2 ranks: totals within 0.5 % of the sing
 the L1 distance of the normalised columns within 0.01; on both, the sum over labels is the
 whole histogram (exactly, in fixed point). A label source that gives the ranks different maps
 (its boxes on the first rank only) makes the table invalid, naming the cause, where the sums
-used to be added up into wrong structures; one process takes it as it is.
+used to be added up into wrong structures; one process takes it as it is. So does the first
+source once its script is changed to move the structures on all ranks but the first (the
+same structures, so only the maps' values differ: the ranks compare them again after a
+change), and it is valid again once changed back.
 
 Exit code 125 only where mpiexec cannot start 2 processes."""
-import json
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -59,16 +60,25 @@ if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
     boxes = []
 out = self.GetOutput()""")
 
+# The same structures, moved by 40 mm in x on the ranks other than the first: the ranks' tables
+# have the same columns, and only the label maps' values tell the maps apart.
+MOVED_LABEL_SCRIPT = LABEL_SCRIPT.replace("out = self.GetOutput()", """\
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
+    boxes = [(v, (lo[0] + 40,) + lo[1:], (hi[0] + 40,) + hi[1:]) for v, lo, hi in boxes]
+out = self.GetOutput()""")
+
+
+def results_path(tag):
+    return os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag)
+
 
 def client(tag):
     from paraview import simple
     from dualvisibility import pv
     import dualvis_pvtest as t
 
-    if "--port" in sys.argv:
-        simple.Connect("127.0.0.1", dualvis_mpi.port_argument())
-    ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    print("CLIENT connected: %d rank(s)" % ranks, flush=True)
+    ranks = dualvis_mpi.connect_client()
     phantom, view, display = t.phantom_scene()
     labels = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
                                        ScriptRequestInformation=LABEL_INFORMATION,
@@ -80,20 +90,21 @@ def client(tag):
     results = {"ranks": ranks, "reason": t.reason_of(table),
                "names": [n for n, _ in pv.label_names(table)],
                "columns": pv.table_columns(table)}
+    # The same source changed so that the ranks hold different maps of the same structures
+    # (moved on the ranks but the first), then changed back: the ranks' maps are compared
+    # again after each change.
+    labels.Script = MOVED_LABEL_SCRIPT
+    results["changed reason"] = t.reason_of(pv.histogram_table(display, view))
+    labels.Script = LABEL_SCRIPT
+    restored = pv.histogram_table(display, view)
+    results["restored reason"] = t.reason_of(restored)
+    results["restored names"] = [n for n, _ in pv.label_names(restored)]
     mixed = simple.ProgrammableSource(OutputDataSetType="vtkImageData",
                                       ScriptRequestInformation=LABEL_INFORMATION,
                                       Script=MIXED_LABEL_SCRIPT)
     pv.set_label_map(display, mixed)
     results["mixed reason"] = t.reason_of(pv.histogram_table(display, view))
-    with open(os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag), "w") as f:
-        json.dump(results, f)
-    if "--port" in sys.argv:
-        simple.Disconnect()
-    print("CLIENT done", flush=True)
-    # As in test_mpi_histograms: the builtin client's teardown fails with GLXBadContext after
-    # all of the above has been written. Leave at once.
-    sys.stdout.flush()
-    os._exit(0)
+    dualvis_mpi.finish_client(results, results_path(tag))
 
 
 def fixed(values):
@@ -121,6 +132,15 @@ def compare(single, many):
     check("different label maps" in many["mixed reason"],
           "%d ranks holding different label maps: %r (expected invalid, naming the label maps)"
           % (RANKS, many["mixed reason"]))
+    check(single["changed reason"] == "" and single["restored reason"] == "",
+          "single process, label map changed: %r, changed back: %r"
+          % (single["changed reason"], single["restored reason"]))
+    check("different label maps" in many["changed reason"],
+          "%d ranks, the structures moved on all ranks but the first: %r (expected invalid)"
+          % (RANKS, many["changed reason"]))
+    check(many["restored reason"] == "" and many["restored names"] == many["names"],
+          "%d ranks, the label map changed back: %r, structures %s"
+          % (RANKS, many["restored reason"], many["restored names"]))
     if not check(many["reason"] == "", "%d ranks invalid: %r" % (RANKS, many["reason"])):
         return
     want = ["no structure", "label 1", "label 9"]
@@ -150,25 +170,8 @@ if "--client" in sys.argv:
     client(sys.argv[sys.argv.index("--client") + 1])
     sys.exit(0)
 
-dualvis_mpi.skip_unless_mpi(RANKS)
-pvpython = [__import__("shutil").which("pvpython") or "pvpython", "--force-offscreen-rendering"]
-single = subprocess.run(pvpython + [os.path.abspath(__file__), "--client", "single"],
-                        capture_output=True, text=True, timeout=240)
-print(single.stdout[-3000:] + single.stderr[-3000:])
-if single.returncode != 0:
-    print("FAILED: the single-process client failed (exit code %d)" % single.returncode)
-    sys.exit(1)
-failed, out, said = dualvis_mpi.run_client(
-    RANKS, [os.path.abspath(__file__), "--client", "ranks"], limit_s=300)
-print(out[-6000:])
-print("pvserver said:\n" + said[-3000:])
-if failed:
-    print("FAILED: " + failed)
-    sys.exit(1)
+single_results, many_results = dualvis_mpi.run_single_then_ranks(
+    __file__, RANKS, ("single", "ranks"), results_path, limit_s=300)
 import dualvis_pvtest  # noqa: E402  (after the clients: it imports paraview.simple)
-with open(os.path.join(OUTPUT, "mpi_label_map_single.json")) as f:
-    single_results = json.load(f)
-with open(os.path.join(OUTPUT, "mpi_label_map_ranks.json")) as f:
-    many_results = json.load(f)
 compare(single_results, many_results)
 dualvis_pvtest.finish("test_mpi_label_map (%d ranks)" % RANKS)
