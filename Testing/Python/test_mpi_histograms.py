@@ -7,7 +7,8 @@ threshold. Scenes: a camera across the split axis (front, the split is along z) 
 it (from above the head, where every rank's piece lies in front of another's on the same
 pixels, so T_front matters), each also with an ROI cuboid and a clip plane; and a CT source
 that does not split (a programmable source that ignores piece requests: the first rank holds
-it all), from above. Also: a fetch without a render must neither hang nor fail (the hang of
+it all), from above. Every scene asks for the data histograms ("CT voxels", "PET voxels"),
+which must equal one process's to the voxel. Also: a fetch without a render must neither hang nor fail (the hang of
 issue 8: the source's ranks once disagreed on whether to execute).
 
 The server and the clients are started and stopped here (dualvis_mpi); exit code 125 only
@@ -68,6 +69,7 @@ def client(tag):
                          "image": t.screenshot(view, "mpi_%s_%s" % (tag, name))}
 
     phantom, view, display = t.phantom_scene()
+    display.DataHistograms = 1  # the voxels per bin: counted where the pieces lie, added up
     t.front_camera(view)
     take("front", display, view)
     top_camera(view)
@@ -89,6 +91,7 @@ def client(tag):
                                    Script=NON_SPLIT_SCRIPT)
     pet = simple.OutputPort(phantom, 1)
     whole = pv.show_pair(ct, pet, view, ct_array="HU", colour_bars=False)
+    whole.DataHistograms = 1
     top_camera(view)
     take("non_split_top", whole, view)
     dualvis_mpi.finish_client(results, results_path(tag))
@@ -125,6 +128,15 @@ def compare(single, many, ranks):
             check(abs(total_b - total_a) <= TOTAL_TOLERANCE * total_a,
                   "%s: %s total %g on %d ranks vs %g" % (name, modality, total_b, ranks, total_a))
             check(l1 <= L1_TOLERANCE, "%s: %s L1 %g" % (name, modality, l1))
+        # The data histograms are counts: the same to the voxel, on any number of ranks, and
+        # they hold every voxel of the phantom's CT (64 x 40 x 116) and PET (32 x 20 x 58).
+        for modality, voxels in (("CT", 64 * 40 * 116), ("PET", 32 * 20 * 58)):
+            key = modality + " voxels"
+            a, b = want["columns"].get(key), got["columns"].get(key)
+            check(a is not None and sum(a) == voxels,
+                  "%s: single process %s sums to %s, not %d" % (name, key, a and sum(a), voxels))
+            check(b is not None and a == b, "%s: %s on %d ranks differ from one process's "
+                  "(sums %s, %s)" % (name, key, ranks, a and sum(a), b and sum(b)))
         error = t.image_difference(want["image"], got["image"])
         print("%s: image difference %.3f (threshold %g)" % (name, error, IMAGE_THRESHOLD))
         check(error <= IMAGE_THRESHOLD, "%s: the image on %d ranks differs by %g"
