@@ -516,7 +516,7 @@ void TransferFunctionOptimizer::Cancel()
 {
   if (!this->IsDone())
   {
-    this->Stop(StopReason::Cancelled, "cancelled");
+    this->Stop(StopReason::Cancelled, "asked to stop; the best opacities so far are kept");
   }
 }
 
