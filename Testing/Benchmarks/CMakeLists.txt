@@ -53,3 +53,9 @@ endif ()
 
 # What a label map costs (issue 11).
 dualvis_add_gpu_benchmark(BenchmarkLabelMap)
+
+# The display's data histograms: counting voxels per bin against one GetFiniteRange pass.
+add_executable(BenchmarkDataHistogram BenchmarkDataHistogram.cxx)
+target_link_libraries(BenchmarkDataHistogram PRIVATE
+  DualVisibility::Filters VTK::CommonCore VTK::CommonDataModel)
+target_compile_options(BenchmarkDataHistogram PRIVATE ${DUALVISIBILITY_WARNINGS})
