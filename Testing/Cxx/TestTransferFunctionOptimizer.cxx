@@ -511,6 +511,11 @@ TEST(TransferFunctionOptimizer, StepByStepWithProgressAndCancel)
   cancelled->Optimize();
   EXPECT_NE(std::string(cancelled->GetStopReason()).find("cancelled"), std::string::npos)
     << cancelled->GetStopReason();
+  // The reason says what happened once ("cancelled: cancelled" read as a stutter in the panel).
+  EXPECT_NE(std::string(cancelled->GetStopReason()), "cancelled: cancelled");
+  EXPECT_NE(std::string(cancelled->GetStopReason()).find("best opacities so far are kept"),
+    std::string::npos)
+    << cancelled->GetStopReason();
   EXPECT_EQ(cancelled->GetNumberOfIterations(), 1);
   EXPECT_EQ(cancelled->GetNumberOfEvaluations(), cancel->Limit);
   const Nodes after = NodesOf(scene.CT);
