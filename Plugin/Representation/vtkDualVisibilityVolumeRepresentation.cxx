@@ -19,6 +19,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMath.h>
+#include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMultiProcessController.h>
 #include <vtkMultiVolume.h>
@@ -150,6 +151,25 @@ unsigned long long CountingLayoutSignature(vtkTable* table, unsigned long long l
     hash = AddToHash(hash, name ? name : "", name ? std::strlen(name) + 1 : 1);
   }
   return AddToHash(hash, &labelValuesHash, sizeof(labelValuesHash));
+}
+
+// Adds where the label map's values lie to @a hash: the same values on another grid are
+// another map (a source may place it differently on each rank).
+unsigned long long AddLabelGridToHash(unsigned long long hash, vtkImageData* labels)
+{
+  if (!labels || labels->GetNumberOfPoints() == 0)
+  {
+    return hash;
+  }
+  int extent[6];
+  double origin[3], spacing[3];
+  labels->GetExtent(extent);
+  labels->GetOrigin(origin);
+  labels->GetSpacing(spacing);
+  hash = AddToHash(hash, extent, sizeof(extent));
+  hash = AddToHash(hash, origin, sizeof(origin));
+  hash = AddToHash(hash, spacing, sizeof(spacing));
+  return AddToHash(hash, labels->GetDirectionMatrix()->GetData(), 9 * sizeof(double));
 }
 
 // A source that ignores the piece request gives every rank the whole volume: ranks other
@@ -891,7 +911,8 @@ std::string vtkDualVisibilityVolumeRepresentation::CountAcrossRanks()
   const unsigned long long none = std::numeric_limits<unsigned long long>::max();
   const unsigned long long signature = sums.empty()
     ? none
-    : CountingLayoutSignature(this->Mapper->GetHistogramTable(), this->LabelValuesSignature());
+    : CountingLayoutSignature(this->Mapper->GetHistogramTable(),
+        AddLabelGridToHash(this->LabelValuesSignature(), this->LabelCache));
   const unsigned long long forHighest = sums.empty() ? 0 : signature;
   unsigned long long lowest = none, highest = 0;
   controller->AllReduce(&signature, &lowest, 1, vtkCommunicator::MIN_OP);

@@ -11,7 +11,8 @@ whole histogram (exactly, in fixed point). A label source that gives the ranks d
 used to be added up into wrong structures; one process takes it as it is. So does the first
 source once its script is changed to move the structures on all ranks but the first (the
 same structures, so only the maps' values differ: the ranks compare them again after a
-change), and it is valid again once changed back.
+change), and so does the same map on a grid moved on all ranks but the first (the same
+values: only the grids differ); it is valid again once changed back.
 
 Exit code 125 only where mpiexec cannot start 2 processes."""
 import os
@@ -68,6 +69,13 @@ if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() != 0:
     boxes = [(v, (lo[0] + 40,) + lo[1:], (hi[0] + 40,) + hi[1:]) for v, lo, hi in boxes]
 out = self.GetOutput()""")
 
+# The same values on a grid moved by 40 mm in x on the ranks other than the first: the values
+# are equal, only where they lie tells the maps apart.
+SHIFTED_LABEL_SCRIPT = LABEL_SCRIPT.replace("out.SetOrigin(-256, -160, -4)", """\
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+rank = vtkMultiProcessController.GetGlobalController().GetLocalProcessId()
+out.SetOrigin(-256 + (40 if rank else 0), -160, -4)""")
+
 
 def results_path(tag):
     return os.path.join(OUTPUT, "mpi_label_map_%s.json" % tag)
@@ -95,6 +103,8 @@ def client(tag):
     # again after each change.
     labels.Script = MOVED_LABEL_SCRIPT
     results["changed reason"] = t.reason_of(pv.histogram_table(display, view))
+    labels.Script = SHIFTED_LABEL_SCRIPT
+    results["shifted reason"] = t.reason_of(pv.histogram_table(display, view))
     labels.Script = LABEL_SCRIPT
     restored = pv.histogram_table(display, view)
     results["restored reason"] = t.reason_of(restored)
@@ -138,6 +148,11 @@ def compare(single, many):
     check("different label maps" in many["changed reason"],
           "%d ranks, the structures moved on all ranks but the first: %r (expected invalid)"
           % (RANKS, many["changed reason"]))
+    check(single["shifted reason"] == "", "single process, label grid moved: %r"
+          % single["shifted reason"])
+    check("different label maps" in many["shifted reason"],
+          "%d ranks, the same label values on a grid moved on all ranks but the first: %r "
+          "(expected invalid)" % (RANKS, many["shifted reason"]))
     check(many["restored reason"] == "" and many["restored names"] == many["names"],
           "%d ranks, the label map changed back: %r, structures %s"
           % (RANKS, many["restored reason"], many["restored names"]))
