@@ -1,6 +1,7 @@
 """pvpython client + pvserver on 127.0.0.1 (started and stopped here): with the plugin loaded
 on both sides, the histograms computed on the server reach the client and equal the
-built-in-mode table (computed by this script in a second pvpython, run with --builtin)."""
+built-in-mode table (computed by this script in a second pvpython, run with --builtin), the
+data histograms ("CT voxels", "PET voxels") too."""
 import json
 import os
 import shutil
@@ -27,8 +28,12 @@ def show_and_read():
     display = pv.show_pair(simple.OutputPort(phantom, 0), simple.OutputPort(phantom, 1), view)
     t.front_camera(view)
     pv.set_roi_box(display, centre=(0, -35, 355), size=(160, 160, 140))
+    display.DataHistograms = 1  # counted on the server, in the table the client fetches
     columns = pv.histograms(display, view)
-    return {name: columns[name] for name in ("CT visibility", "PET visibility")}
+    return {name: columns.get(name) for name in NAMES}
+
+
+NAMES = ("CT visibility", "PET visibility", "CT voxels", "PET voxels")
 
 
 if "--builtin" in sys.argv:
@@ -71,10 +76,16 @@ try:
     path = pv.load_plugin()
     print("plugin loaded on client and server: %s" % path)
     remote = show_and_read()
-    for name in ("CT visibility", "PET visibility"):
+    for name in NAMES:
+        if not t.check(builtin[name] is not None and remote[name] is not None,
+                       "no %s column (built-in %s, client-server %s)"
+                       % (name, builtin[name] is not None, remote[name] is not None)):
+            continue
         print("%s: built-in %.6f, client-server %.6f"
               % (name, sum(builtin[name]), sum(remote[name])))
         t.check(remote[name] == builtin[name], "%s differs between modes" % name)
+    t.check(remote["CT voxels"] is not None and sum(remote["CT voxels"]) == 64 * 40 * 116,
+            "the CT data histogram does not hold the phantom's 64 x 40 x 116 voxels")
     t.check(sum(remote["PET visibility"]) > 0, "nothing counted in client-server mode")
     simple.Disconnect()
 finally:
