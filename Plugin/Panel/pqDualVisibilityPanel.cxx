@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanel.h"
 
+#include "pqDualVisibilityEditorChart.h"
 #include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanelTest.h"
 #include "pqDualVisibilityRangeSelector.h"
@@ -11,8 +12,6 @@
 #include <pqDataRepresentation.h>
 #include <pqOutputPort.h>
 #include <pqTransferFunctionWidget.h>
-
-#include "pqDualVisibilityEditorChart.h"
 #include <pqUndoStack.h>
 #include <pqView.h>
 

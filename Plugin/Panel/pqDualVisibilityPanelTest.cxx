@@ -23,13 +23,13 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkChartXY.h>
 #include <vtkCompositeRepresentation.h>
-#include <vtkPlot.h>
 #include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPVXMLElement.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
