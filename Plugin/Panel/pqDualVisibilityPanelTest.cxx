@@ -90,15 +90,25 @@ std::vector<double> Points(vtkSMProxy* pwf)
   return vtkSMPropertyHelper(pwf, "Points").GetArray<double>();
 }
 
-std::vector<double> Column(vtkTable* table, int column)
+std::vector<double> Values(vtkAbstractArray* column)
 {
   std::vector<double> values;
-  vtkDataArray* array = table ? vtkDataArray::SafeDownCast(table->GetColumn(column)) : nullptr;
+  auto* array = vtkDataArray::SafeDownCast(column);
   for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
   {
     values.push_back(array->GetComponent(r, 0));
   }
   return values;
+}
+
+std::vector<double> Column(vtkTable* table, int column)
+{
+  return Values(table ? table->GetColumn(column) : nullptr);
+}
+
+std::vector<double> Column(vtkTable* table, const char* name)
+{
+  return Values(table ? table->GetColumnByName(name) : nullptr);
 }
 
 vtkSmartPointer<vtkImageData> Capture(pqView* view)
@@ -535,26 +545,15 @@ void pqDualVisibilityPanelTest::checkFractionSwitch(pqView* view)
   }
   this->render(view);
   vtkTable* table = panel->histogramTable();
-  auto column = [table](const char* name)
-  {
-    std::vector<double> values;
-    vtkDataArray* array =
-      table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name)) : nullptr;
-    for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
-    {
-      values.push_back(array->GetComponent(r, 0));
-    }
-    return values;
-  };
   show->setCurrentIndex(0);
   QCoreApplication::processEvents();
   this->check(!panel->showsFractions() &&
-      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == column("PET visibility"),
+      Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == Column(table, "PET visibility"),
     "absolute: the PET bars are the table's PET visibility");
   const QString absoluteText = readout->text();
   show->setCurrentIndex(1);
   QCoreApplication::processEvents();
-  const std::vector<double> fractions = column("PET visibility fraction");
+  const std::vector<double> fractions = Column(table, "PET visibility fraction");
   this->check(panel->showsFractions() && !fractions.empty() &&
       Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == fractions,
     "shares: the PET bars are the table's PET visibility fraction");
@@ -1036,19 +1035,8 @@ void pqDualVisibilityPanelTest::checkStructures(pqView* view, vtkSMProxy* displa
   combo->setCurrentIndex(combo->findText("uptake"));
   QCoreApplication::processEvents();
   vtkTable* table = panel->histogramTable();
-  auto column = [table](const char* name)
-  {
-    std::vector<double> values;
-    vtkDataArray* array =
-      table ? vtkDataArray::SafeDownCast(table->GetColumnByName(name)) : nullptr;
-    for (vtkIdType r = 0; array && r < array->GetNumberOfTuples(); ++r)
-    {
-      values.push_back(array->GetComponent(r, 0));
-    }
-    return values;
-  };
-  const std::vector<double> uptake = column("PET visibility [uptake]");
-  const std::vector<double> centres = column("PET value");
+  const std::vector<double> uptake = Column(table, "PET visibility [uptake]");
+  const std::vector<double> centres = Column(table, "PET value");
   double inRange = 0.0, total = 0.0;
   for (std::size_t i = 0; i < uptake.size() && i < centres.size(); ++i)
   {
@@ -1077,7 +1065,8 @@ void pqDualVisibilityPanelTest::checkStructures(pqView* view, vtkSMProxy* displa
       .arg(readout ? readout->text() : QString()));
   combo->setCurrentIndex(0);
   QCoreApplication::processEvents();
-  this->check(Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == column("PET visibility") &&
+  this->check(
+    Column(panel->barTable(pqDualVisibilityPanel::PET), 1) == Column(table, "PET visibility") &&
       panel->rangeVisibility() == wholeRange,
     "back to the whole histograms: bars and readout as before");
   combo->setCurrentIndex(combo->findText("uptake"));
