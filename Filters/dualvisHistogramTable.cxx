@@ -25,6 +25,22 @@ std::string ValueColumn(const std::string& modality)
   return modality + " value";
 }
 
+std::vector<std::string> ModalityNames(vtkTable* table)
+{
+  std::vector<std::string> names;
+  const std::string suffix = ValueColumn("");
+  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
+  {
+    const std::string column = table->GetColumnName(c) ? table->GetColumnName(c) : "";
+    if (column.size() > suffix.size() &&
+      column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
+    {
+      names.push_back(column.substr(0, column.size() - suffix.size()));
+    }
+  }
+  return names;
+}
+
 std::string VisibilityColumn(const std::string& modality)
 {
   return modality + " visibility";

@@ -62,6 +62,8 @@ DUALVISIBILITYFILTERS_EXPORT std::string FractionColumn(const std::string& modal
 DUALVISIBILITYFILTERS_EXPORT std::string HistogramRangeField(const std::string& modality);
 /// "<N> voxels": N's data histogram (finite voxels per bin), where asked for.
 DUALVISIBILITYFILTERS_EXPORT std::string DataHistogramColumn(const std::string& modality);
+/// The modality names of a histogram table, in its order: the N of each "<N> value" column.
+DUALVISIBILITYFILTERS_EXPORT std::vector<std::string> ModalityNames(vtkTable* table);
 /// "<N> visibility [S]" etc. for structure S, "<N> visibility (whole view)" etc.
 DUALVISIBILITYFILTERS_EXPORT std::string LabelSuffix(const std::string& structure);
 DUALVISIBILITYFILTERS_EXPORT extern const char* const WholeViewSuffix;

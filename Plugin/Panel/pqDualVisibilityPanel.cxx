@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqDualVisibilityPanel.h"
 
+#include "dualvisDataHistogram.h"
+#include "dualvisHistogramTable.h"
 #include "pqDualVisibilityEditorChart.h"
 #include "pqDualVisibilityOptimizationRun.h"
 #include "pqDualVisibilityPanelTest.h"
@@ -602,14 +604,10 @@ void pqDualVisibilityPanel::updateHistograms()
   ++this->Updates;
 
   // Modality names: the columns "<name> value", in the table's order (CT, then PET).
-  int found = 0;
-  for (vtkIdType c = 0; c < this->Table->GetNumberOfColumns() && found < 2; ++c)
+  const std::vector<std::string> names = dualvis::ModalityNames(this->Table);
+  for (std::size_t m = 0; m < names.size() && m < 2; ++m)
   {
-    const QString name = this->Table->GetColumnName(c);
-    if (name.endsWith(" value"))
-    {
-      this->Editors[found++].Name = name.left(name.size() - 6);
-    }
+    this->Editors[m].Name = QString::fromStdString(names[m]);
   }
   for (int m = 0; m < 2; ++m)
   {
@@ -669,14 +667,11 @@ void pqDualVisibilityPanel::updateDataBars(Editor& e)
 {
   // The editor's x axis spans the histogram's range (its bins' edges, field data
   // "<N> histogram range"), whatever the transfer function's range.
-  auto* range = this->Table
-    ? vtkArrayDownCast<vtkDataArray>(this->Table->GetFieldData()->GetAbstractArray(
-        (e.Name + " histogram range").toUtf8().data()))
-    : nullptr;
-  const bool ranged = e.OpacityProxy && range && range->GetNumberOfValues() == 2 &&
-    this->Table->GetNumberOfRows() > 0;
-  const double low = ranged ? range->GetComponent(0, 0) : 0.0;
-  const double high = ranged ? range->GetComponent(1, 0) : 0.0;
+  dualvis::HistogramBinning binning;
+  const bool ranged =
+    e.OpacityProxy && dualvis::TableBinning(this->Table, e.Name.toStdString(), binning);
+  const double low = ranged ? binning.GetLow() : 0.0;
+  const double high = ranged ? binning.GetHigh() : 0.0;
   e.Chart->setAxisRange(low, high);
 
   vtkDataArray* values = Column(this->Table, e.Name + " value");
@@ -708,7 +703,7 @@ void pqDualVisibilityPanel::updateDataBars(Editor& e)
       bars->AddColumn(y);
     }
   }
-  e.Chart->setDataBars(bars, ranged ? (high - low) / this->Table->GetNumberOfRows() : 1.0);
+  e.Chart->setDataBars(bars, ranged ? (high - low) / binning.GetNumberOfBins() : 1.0);
   if (e.OpacityProxy)
   {
     e.Widget->render();

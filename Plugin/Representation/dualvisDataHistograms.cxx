@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "dualvisDataHistograms.h"
 
+#include "dualvisHistogramTable.h"
+
 #include <vtkCommunicator.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -18,23 +20,6 @@ namespace dualvis
 {
 namespace
 {
-
-/// The modality names of a histogram table: its "<N> value" columns, in order.
-std::vector<std::string> ModalityNames(vtkTable* table)
-{
-  std::vector<std::string> names;
-  const std::string suffix = " value";
-  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
-  {
-    const std::string column = table->GetColumnName(c) ? table->GetColumnName(c) : "";
-    if (column.size() > suffix.size() &&
-      column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
-    {
-      names.push_back(column.substr(0, column.size() - suffix.size()));
-    }
-  }
-  return names;
-}
 
 long long WholeVoxels(const int* extent)
 {

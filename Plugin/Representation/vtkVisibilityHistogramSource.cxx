@@ -1,6 +1,7 @@
 #include "vtkVisibilityHistogramSource.h"
 
 #include "dualvisHistogramRegistry.h"
+#include "dualvisHistogramTable.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
@@ -129,18 +130,10 @@ void vtkVisibilityHistogramSource::UpdateChartTitles(vtkTable* table)
       interactive && interactive->GetNumberOfTuples() > 0 && interactive->GetTuple1(0) != 0.0;
     note = moving ? ", approximate (interactive frame)" : ", approximate (coarse frame)";
   }
-  // Modality names from the columns "<name> visibility fraction", in table order.
-  const std::string suffix = " visibility fraction";
-  int modality = 0;
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns() && modality < 2; ++c)
+  const std::vector<std::string> names = dualvis::ModalityNames(table);
+  for (std::size_t m = 0; m < names.size() && m < 2; ++m)
   {
-    const std::string column = table->GetColumnName(c) ? table->GetColumnName(c) : "";
-    if (column.size() > suffix.size() &&
-      column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0)
-    {
-      this->ChartTitles[modality++] =
-        column.substr(0, column.size() - suffix.size()) + " visibility" + note;
-    }
+    this->ChartTitles[m] = names[m] + " visibility" + note;
   }
 }
 
