@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+using dualvis::test::CTSlice;
 using dualvis::test::MessageRecorder;
 using dualvis::test::ScratchFolder;
 using dualvis::test::SliceSpec;
@@ -37,27 +38,6 @@ namespace
 namespace fs = std::filesystem;
 
 const fs::path PETFolder = fs::path(DUALVISIBILITY_DATA_DIR) / "STS_001" / "PET_wholebody";
-
-// Slice k of a small CT series: stored value 100 k + 10 j + i, positions z = 10 + 2.5 k.
-SliceSpec CTSlice(int k)
-{
-  SliceSpec s;
-  s.Position[0] = -5.0;
-  s.Position[1] = 20.0;
-  s.Position[2] = 10.0 + 2.5 * k;
-  s.Intercept = -1024.0;
-  s.InstanceNumber = k + 1;
-  s.Pixels.resize(static_cast<std::size_t>(s.Columns * s.Rows));
-  for (int j = 0; j < s.Rows; ++j)
-  {
-    for (int i = 0; i < s.Columns; ++i)
-    {
-      s.Pixels[static_cast<std::size_t>(i + s.Columns * j)] =
-        static_cast<int16_t>(100 * k + 10 * j + i);
-    }
-  }
-  return s;
-}
 
 double FieldDouble(vtkImageData* image, const char* name)
 {

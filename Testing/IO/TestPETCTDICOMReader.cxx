@@ -29,6 +29,7 @@
 #include <fstream>
 #include <iterator>
 
+using dualvis::test::CTSlice;
 using dualvis::test::MessageRecorder;
 using dualvis::test::PETSlice;
 using dualvis::test::ScratchFolder;
@@ -38,27 +39,6 @@ using dualvis::test::WriteSlice;
 namespace
 {
 namespace fs = std::filesystem;
-
-// Slice k of a small CT: stored value 100 k + 10 j + i, positions z = 10 + 2.5 k.
-SliceSpec CTSlice(int k)
-{
-  SliceSpec s;
-  s.Position[0] = -5.0;
-  s.Position[1] = 20.0;
-  s.Position[2] = 10.0 + 2.5 * k;
-  s.Intercept = -1024.0;
-  s.InstanceNumber = k + 1;
-  s.Pixels.resize(static_cast<std::size_t>(s.Columns * s.Rows));
-  for (int j = 0; j < s.Rows; ++j)
-  {
-    for (int i = 0; i < s.Columns; ++i)
-    {
-      s.Pixels[static_cast<std::size_t>(i + s.Columns * j)] =
-        static_cast<int16_t>(100 * k + 10 * j + i);
-    }
-  }
-  return s;
-}
 
 void Write(const std::string& folder, const std::string& name, const SliceSpec& s)
 {

@@ -219,6 +219,26 @@ std::string WriteObject(const std::string& path, const ObjectSpec& o)
   return writer.Write() ? std::string() : "GDCM could not write " + path;
 }
 
+SliceSpec CTSlice(int k)
+{
+  SliceSpec s;
+  s.Position[0] = -5.0;
+  s.Position[1] = 20.0;
+  s.Position[2] = 10.0 + 2.5 * k;
+  s.Intercept = -1024.0;
+  s.InstanceNumber = k + 1;
+  s.Pixels.resize(static_cast<std::size_t>(s.Columns * s.Rows));
+  for (int j = 0; j < s.Rows; ++j)
+  {
+    for (int i = 0; i < s.Columns; ++i)
+    {
+      s.Pixels[static_cast<std::size_t>(i + s.Columns * j)] =
+        static_cast<int16_t>(100 * k + 10 * j + i);
+    }
+  }
+  return s;
+}
+
 SliceSpec PETSlice()
 {
   SliceSpec s;

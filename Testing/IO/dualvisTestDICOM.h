@@ -78,6 +78,10 @@ std::string WriteObject(const std::string& path, const ObjectSpec& object);
 /// weight 70 kg, size 1.75 m, dose 370 MBq at 09:00:00, half-life 6586.2 s, series 10:00:00).
 SliceSpec PETSlice();
 
+/// Slice k of a small CT series: stored value 100 k + 10 j + i, positions z = 10 + 2.5 k,
+/// instance number k + 1, intercept -1024.
+SliceSpec CTSlice(int k);
+
 /// A fresh empty folder under the system's temporary folder, named after @a name.
 std::string ScratchFolder(const std::string& name);
 
