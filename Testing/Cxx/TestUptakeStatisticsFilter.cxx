@@ -33,6 +33,22 @@ using dualvis::test::MessageRecorder;
 
 namespace
 {
+// Point scalars @a name of @a image, value = f(world point).
+template <typename ArrayT, typename F>
+void FillFromWorld(vtkImageData* image, const char* name, const F& f)
+{
+  vtkNew<ArrayT> values;
+  values->SetName(name);
+  values->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    image->GetPoint(i, p);
+    values->SetValue(i, static_cast<typename ArrayT::ValueType>(f(p)));
+  }
+  image->GetPointData()->SetScalars(values);
+}
+
 // A PET of n^3 points at @a spacing from @a origin, SUV = f(world point).
 vtkSmartPointer<vtkImageData> MakePET(
   int n, double spacing, const double origin[3], const std::function<double(const double*)>& f)
@@ -41,16 +57,7 @@ vtkSmartPointer<vtkImageData> MakePET(
   pet->SetDimensions(n, n, n);
   pet->SetSpacing(spacing, spacing, spacing);
   pet->SetOrigin(origin[0], origin[1], origin[2]);
-  vtkNew<vtkFloatArray> suv;
-  suv->SetName("SUV");
-  suv->SetNumberOfTuples(pet->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < pet->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pet->GetPoint(i, p);
-    suv->SetValue(i, static_cast<float>(f(p)));
-  }
-  pet->GetPointData()->SetScalars(suv);
+  FillFromWorld<vtkFloatArray>(pet, "SUV", f);
   return pet;
 }
 
@@ -60,16 +67,7 @@ vtkSmartPointer<vtkImageData> MakeLabels(
 {
   auto labels = vtkSmartPointer<vtkImageData>::New();
   labels->CopyStructure(grid);
-  vtkNew<vtkUnsignedShortArray> label;
-  label->SetName("Label");
-  label->SetNumberOfTuples(labels->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < labels->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    labels->GetPoint(i, p);
-    label->SetValue(i, static_cast<unsigned short>(f(p)));
-  }
-  labels->GetPointData()->SetScalars(label);
+  FillFromWorld<vtkUnsignedShortArray>(labels, "Label", f);
   return labels;
 }
 
