@@ -703,11 +703,8 @@ void pqDualVisibilityPanel::updateDataBars(Editor& e)
       bars->AddColumn(y);
     }
   }
+  // Drawn by the editor's render that setHistogramTable() just asked for.
   e.Chart->setDataBars(bars, ranged ? (high - low) / binning.GetNumberOfBins() : 1.0);
-  if (e.OpacityProxy)
-  {
-    e.Widget->render();
-  }
 }
 
 //-----------------------------------------------------------------------------
